@@ -62,6 +62,7 @@ add_subdirectory(edr)
 add_subdirectory(sim)
 add_subdirectory(optimizer)
 add_subdirectory(uncertainty)
+add_subdirectory(inference)
 add_subdirectory(report)
 add_subdirectory(app)
 

@@ -7,7 +7,7 @@ add_custom_target(crashfit_version
   COMMENT "crashfit version from git describe")
 add_library(crashfit_app cli.cpp command.cpp correct_command.cpp impact_command.cpp simulate_command.cpp mc_command.cpp
             map_command.cpp pulse_command.cpp)
-target_sources(crashfit_app PRIVATE report_command.cpp fit_command.cpp cuts_command.cpp vehicles_command.cpp ${version_cpp})
+target_sources(crashfit_app PRIVATE report_command.cpp fit_command.cpp cuts_command.cpp vehicles_command.cpp posterior_command.cpp ${version_cpp})
 add_dependencies(crashfit_app crashfit_version)
 # One translation unit for the commands: each includes CLI11, whose header defines its validators as
 # globals with constructors, so every file that includes it compiles them again (9.9 s of the ASan

@@ -15,7 +15,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   const std::vector<Command> commands = {add_correct_command(app), add_impact_command(app), add_simulate_command(app),
                                          add_mc_command(app), add_merge_command(app), add_map_command(app), add_pulse_command(app),
                                          add_report_command(app), add_fit_command(app), add_cuts_command(app),
-                                         add_vehicles_command(app)};
+                                         add_vehicles_command(app), add_posterior_command(app)};
 
   std::vector<const char*> argv;
   for (const auto& a : args) argv.push_back(a.c_str());

@@ -74,6 +74,7 @@ Command add_report_command(CLI::App& parent);
 Command add_fit_command(CLI::App& parent);  // the case report: app/report_command.cpp
 Command add_cuts_command(CLI::App& parent);  // app/cuts_command.cpp
 Command add_vehicles_command(CLI::App& parent);  // app/vehicles_command.cpp
+Command add_posterior_command(CLI::App& parent);  // app/posterior_command.cpp
 
 // The cuts' configuration: --samples when given (> 0), else [uncertainty.cuts] samples, else
 // uncertainty::cuts_defaults().samples (app/cuts_command.cpp; `mc --cuts` uses it too).

@@ -65,11 +65,7 @@ std::vector<scenario::CorridorDef> corridors_for(const scenario::Scenario& s, co
   if (!flag.empty()) return {scenario::load_corridor_file(flag)};
   // Without --corridor: the readings as recorded (Tables 5 and 7), and the scenario's corridor, or
   // the paper's when the scenario names none (Figures 21 and 22).
-  scenario::CorridorDef with = scenario::paper_corridor();
-  if (s.uncertainty && s.uncertainty->corridor && s.uncertainty->corridor->model != scenario::CorridorModel::None) {
-    with = *s.uncertainty->corridor;
-  }
-  return {scenario::CorridorDef{}, with};
+  return {scenario::CorridorDef{}, uncertainty::default_corridor(s)};
 }
 
 // A progress line on stderr, only when it is a terminal.

@@ -374,6 +374,11 @@ FitOptions fit_options(const scenario::FitDef& def) {
 }
 
 FitResult run_fit(const FitProblem& p, const FitOptions& o, const FitProgress& progress) {
+  if (!tolerances_known(p)) {
+    throw InputError({p.base.file, 0, "fit.targets"},
+                     "an edr_dv target without a tolerance takes the Monte Carlo's spread of its EDR; run it through "
+                     "inference::fill_edr_tolerances (crashfit fit and posterior do), or give tolerance = \"1 mph\"");
+  }
   FitResult r;
   r.options = o;
   r.seed = p.base.seed;

@@ -9,6 +9,7 @@
 
 #include "geom/angle.h"
 #include "geom/polygon.h"
+#include "edr/scenario_correction.h"
 #include "vehicle/crush_profile.h"
 
 namespace crashfit::optimizer {
@@ -123,6 +124,24 @@ void require_tolerance(const scenario::Scenario& s, const std::optional<double>&
 
 Residual residual(std::string name, double simulated, double documented, double tol, Dimension d) {
   return {std::move(name), simulated, documented, tol, (simulated - documented) / tol, d};
+}
+
+// The likelihood's σ of one residual: the target's sigma key for that component, else its tolerance.
+double likelihood_sigma(const scenario::FitTargetDef& d, const Residual& r) {
+  const std::optional<double>* s = &d.sigma;
+  if (d.kind == FitTargetKind::Rest) {
+    s = r.name == "position"       ? &d.sigma_position_m
+        : r.name == "heading"      ? &d.sigma_heading_rad
+        : r.name == "displacement" ? &d.sigma_displacement_m
+                                   : &d.sigma_rotation_rad;
+  }
+  return *s ? **s : r.tolerance;
+}
+
+std::string edr_ids(const scenario::VehicleDef& v) {
+  std::string out;
+  for (const auto& e : v.edrs) out += (out.empty() ? "\"" : ", \"") + e.id + "\"";
+  return out.empty() ? "none: the vehicle has no [[vehicles.edrs]]" : out;
 }
 
 // Distance from p to the polyline through the path samples.
@@ -274,6 +293,15 @@ FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitDef&
     t.def = d;
     const int vi = impact_vehicle(b, d.vehicle, d.where, t.role);
     const auto& v = b.vehicles[static_cast<std::size_t>(vi)];
+    const bool rest = d.kind == FitTargetKind::Rest;
+    if (rest && d.sigma) {
+      throw InputError(at(b, d.where, "sigma"), "a rest target states its σ per component: sigma_position, sigma_heading, "
+                                                "sigma_displacement or sigma_rotation");
+    }
+    if (!rest && (d.sigma_position_m || d.sigma_heading_rad || d.sigma_displacement_m || d.sigma_rotation_rad)) {
+      throw InputError(at(b, d.where, d.sigma_position_m ? "sigma_position" : d.sigma_heading_rad ? "sigma_heading" : d.sigma_displacement_m ? "sigma_displacement" : "sigma_rotation"),
+                       "only a rest target has per-component σ keys; this target takes sigma");
+    }
     switch (d.kind) {
       case FitTargetKind::Rest: {
         for (std::size_t i = 0; i < b.evidence.rests.size() && t.rest_index < 0; ++i) {
@@ -320,6 +348,37 @@ FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitDef&
         require_tolerance(b, d.tolerance, d.where, "tolerance", "\"5 deg/s\"");
         t.name = d.vehicle + ".domega";
         break;
+      case FitTargetKind::Speed:
+        if (!d.speed_mps) throw InputError(at(b, d.where, "speed"), "missing key: a speed target needs speed = \"... mph\" (the recorded pre-crash speed)");
+        require_tolerance(b, d.tolerance, d.where, "tolerance", "\"2 mph\"");
+        t.name = d.vehicle + ".speed";
+        break;
+      case FitTargetKind::EdrDv: {
+        if (d.edr.empty()) throw InputError(at(b, d.where, "edr"), "missing key: an edr_dv target needs edr = \"<id>\", one of " + edr_ids(v));
+        const scenario::EdrDef* edr = nullptr;
+        for (const auto& e : v.edrs)
+          if (e.id == d.edr) edr = &e;
+        if (edr == nullptr) {
+          throw InputError(at(b, d.where, "edr"), "unknown EDR \"" + d.edr + "\" of \"" + d.vehicle + "\": expected one of " + edr_ids(v));
+        }
+        const edr::ScenarioCorrection c = edr::correct_scenario(b, d.edr, edr::correction_defaults());
+        const edr::EdrCorrection* mine = nullptr;
+        for (const auto& ec : c.edrs)
+          if (ec.vehicle == &v && ec.edr != nullptr && ec.edr->id == d.edr) mine = &ec;
+        if (mine == nullptr || !mine->result.corrected) {
+          throw InputError(at(b, d.where, "edr"), "EDR \"" + d.edr + "\" cannot be corrected to the CG (its R is singular, "
+                                                      "or it records no impulse): it gives no Δv evidence; see crashfit correct");
+        }
+        t.edr_dv_B_mps = mine->result.corrected->dv_1_mps;
+        if (d.tolerance) {
+          require_tolerance(b, d.tolerance, d.where, "tolerance", "\"1 mph\"");
+          t.edr_tolerance_B_mps = Vec2::Constant(*d.tolerance);
+        } else {
+          t.tolerance_from_monte_carlo = true;
+        }
+        t.name = d.vehicle + ".edr_" + d.edr;
+        break;
+      }
       case FitTargetKind::Bound:
         if (!d.lower && !d.upper) throw InputError(at(b, d.where, "lower"), "a bound target needs lower, upper or both");
         if (d.lower && d.upper && !(*d.lower <= *d.upper)) {
@@ -436,6 +495,13 @@ Evaluation evaluate_targets(const FitProblem& p, const sim::EventResult& e) {
       case FitTargetKind::Domega:
         te.residuals.push_back(residual("domega", post[k]->dyaw_rate_radps, *d.domega_radps, *d.tolerance, Dimension::AngularRate));
         break;
+      case FitTargetKind::Speed:
+        te.residuals.push_back(residual("speed", pre[k]->v_W_mps.norm(), *d.speed_mps, *d.tolerance, Dimension::Speed));
+        break;
+      case FitTargetKind::EdrDv:
+        te.residuals.push_back(residual("dv_x", post[k]->dv_B_mps.x(), t.edr_dv_B_mps.x(), t.edr_tolerance_B_mps.x(), Dimension::Speed));
+        te.residuals.push_back(residual("dv_y", post[k]->dv_B_mps.y(), t.edr_dv_B_mps.y(), t.edr_tolerance_B_mps.y(), Dimension::Speed));
+        break;
       case FitTargetKind::Bound: {
         double value = 0.0;
         Dimension dim = Dimension::Speed;
@@ -474,8 +540,14 @@ Evaluation evaluate_targets(const FitProblem& p, const sim::EventResult& e) {
         break;
       }
     }
-    for (const auto& r : te.residuals) te.objective += r.scaled * r.scaled;
+    for (auto& r : te.residuals) {
+      r.sigma = likelihood_sigma(d, r);
+      te.objective += r.scaled * r.scaled;
+      const double z = r.scaled * (r.tolerance / r.sigma);
+      te.chi_square += z * z;
+    }
     ev.objective += te.objective;
+    ev.chi_square += te.chi_square;
     ev.targets.push_back(std::move(te));
   }
   return ev;
@@ -523,7 +595,7 @@ CrossCheckIndependence cross_check_independence(const FitProblem& p) {
   for (const Target& t : p.targets) {
     const auto& d = t.def;
     const bool impact_measure =
-        d.kind == FitTargetKind::Dv || d.kind == FitTargetKind::Domega ||
+        d.kind == FitTargetKind::Dv || d.kind == FitTargetKind::Domega || d.kind == FitTargetKind::EdrDv ||
         (d.kind == FitTargetKind::Bound &&
          (d.quantity == scenario::FitBoundQuantity::Dv || d.quantity == scenario::FitBoundQuantity::Domega));
     if (impact_measure) {
@@ -532,6 +604,13 @@ CrossCheckIndependence cross_check_independence(const FitProblem& p) {
     }
   }
   return c;
+}
+
+bool tolerances_known(const FitProblem& p) {
+  for (const Target& t : p.targets) {
+    if (t.def.kind == FitTargetKind::EdrDv && !(t.edr_tolerance_B_mps.array() > 0.0).all()) return false;
+  }
+  return true;
 }
 
 std::vector<double> initial_values(const FitProblem& p) {

@@ -41,6 +41,13 @@ struct Target {
   int role = 0;         // 1 or 2: the target's vehicle is impact.vehicle_1 or impact.vehicle_2
   int rest_index = -1;  // Rest: the vehicle's first documented rest, index into base.evidence.rests
   Vec2 crush_point_B_m = Vec2::Zero();           // ImpactPoint: the crush point in the vehicle's frame
+  // EdrDv: the EDR's reading corrected to the CG with the scenario's best values (eqs. 61-105,
+  // edr::correct_scenario), vehicle frame, and the tolerance of each component: the target's
+  // `tolerance`, or when it has none the Monte Carlo's spread of that EDR's corrected Δv, which
+  // inference::fill_edr_tolerances() sets (NaN until then; run_fit refuses it unset).
+  Vec2 edr_dv_B_mps = Vec2::Zero();
+  Vec2 edr_tolerance_B_mps = Vec2::Constant(geom::kUnset);
+  bool tolerance_from_monte_carlo = false;
 };
 
 struct FitProblem {
@@ -83,20 +90,29 @@ struct Residual {
   double tolerance = 0.0;   // SI
   double scaled = 0.0;      // dimensionless
   units::Dimension dimension = units::Dimension::Length;
+  // The likelihood's standard deviation (the target's sigma keys, else the tolerance), SI: the
+  // posterior's log likelihood is −½ Σ (scaled·tolerance/sigma)² (inference/event_posterior.h).
+  double sigma = 0.0;
 };
 
 struct TargetEvaluation {
   std::string name;
   std::vector<Residual> residuals;
   double objective = 0.0;  // Σ scaled²
+  double chi_square = 0.0; // Σ ((simulated − documented)/sigma)²
 };
 
 struct Evaluation {
   bool ok = false;
   std::string failure;  // why the simulation failed, when !ok
   double objective = 0.0;  // Σ over targets; meaningful only when ok
+  double chi_square = 0.0; // Σ over targets of the σ-scaled squares: −2 log likelihood + const
   std::vector<TargetEvaluation> targets;
 };
+
+// Whether every target has its tolerances: false while an edr_dv target waits for the Monte
+// Carlo's spread (Target::tolerance_from_monte_carlo).
+bool tolerances_known(const FitProblem& problem);
 
 // Simulates the event with x applied and evaluates every target. Never throws for a simulation
 // failure or an InputError of the simulated scenario (both are !ok with the message). `event`,

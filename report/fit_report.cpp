@@ -165,6 +165,8 @@ std::vector<std::string> target_lines(const optimizer::FitProblem& p) {
       case scenario::FitTargetKind::Dv: kind = "measured Δv"; break;
       case scenario::FitTargetKind::Domega: kind = "measured Δω"; break;
       case scenario::FitTargetKind::Bound: kind = "bound on a derived quantity"; break;
+      case scenario::FitTargetKind::Speed: kind = "recorded pre-crash speed"; break;
+      case scenario::FitTargetKind::EdrDv: kind = "an EDR's Δv corrected to the CG (eqs. 61-105)"; break;
     }
     out.push_back(t.name + ": " + kind + (t.def.source.empty() ? "" : " (" + t.def.source + ")"));
   }

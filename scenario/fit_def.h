@@ -33,6 +33,19 @@ enum class FitParameterKind {
   Steer,         // vehicles[vehicle].wheels[wheel].steer, rad
 };
 
+// The prior of a free parameter for `crashfit posterior` (inference/event_posterior.h). Every
+// prior is confined to the parameter's bounds: uniform over them unless the file gives a normal
+// (truncated to the bounds) or a triangular (on the bounds, with its mode), as [uncertainty] does.
+enum class FitPriorKind { Uniform, Normal, Triangular };
+
+struct FitPriorDef {
+  FitPriorKind kind = FitPriorKind::Uniform;
+  double mean = geom::kUnset;  // Normal, SI
+  double sd = geom::kUnset;    // Normal, SI, > 0
+  double mode = geom::kUnset;  // Triangular, SI, within the bounds
+  std::string source;          // required for Normal and Triangular: where the prior comes from
+};
+
 // The wheel index of a Brake or Steer parameter that sets both front wheels (wheel = "front").
 inline constexpr int kFitFrontWheels = 4;
 
@@ -49,6 +62,7 @@ struct FitParameterDef {
   double initial = geom::kUnset;  // SI
   double lower = geom::kUnset;
   double upper = geom::kUnset;
+  FitPriorDef prior;  // prior, prior_mean, prior_sd, prior_mode, prior_source
   InputLocation where;
 };
 
@@ -59,6 +73,8 @@ enum class FitTargetKind {
   Dv,           // a measured Δv of the vehicle's CG, vehicle frame
   Domega,       // a measured Δω
   Bound,        // a derived quantity kept within [lower, upper]
+  Speed,        // a recorded pre-crash speed of the vehicle's CG (an EDR's pre-crash data, a video)
+  EdrDv,        // one of the vehicle's EDRs, its Δv corrected to the CG (eqs. 61-105)
 };
 
 // The derived quantities a Bound target can hold within limits.
@@ -85,12 +101,24 @@ struct FitTargetDef {
   CrushPoint point = CrushPoint::Centroid;    // ImpactPoint
   std::optional<Eigen::Vector2d> dv_B_mps;  // Dv: vehicle frame
   std::optional<double> domega_radps;       // Domega
+  std::optional<double> speed_mps;          // Speed
+  std::string edr;                          // EdrDv: the id of one of the vehicle's [[vehicles.edrs]]
   FitBoundQuantity quantity = FitBoundQuantity::Dv;  // Bound
   std::optional<double> lower;                       // Bound: at least one of the two, SI
   std::optional<double> upper;
   // PathPoint and ImpactPoint: m; Dv: m/s (per component); Domega: rad/s; Bound: the quantity's
-  // SI unit (how far outside the limits counts as one tolerance).
+  // SI unit (how far outside the limits counts as one tolerance); Speed: m/s; EdrDv: m/s per
+  // component, and when absent the Monte Carlo's spread of that EDR's corrected Δv
+  // (inference/edr_evidence.h).
   std::optional<double> tolerance;
+  // The likelihood's standard deviation of `crashfit posterior`, where it differs from the
+  // tolerance (which is the σ otherwise): sigma for the single-tolerance kinds, sigma_position ..
+  // sigma_rotation for a rest's components. The fit's objective always uses the tolerance.
+  std::optional<double> sigma;
+  std::optional<double> sigma_position_m;
+  std::optional<double> sigma_heading_rad;
+  std::optional<double> sigma_displacement_m;
+  std::optional<double> sigma_rotation_rad;
   std::string source;  // optional: the evidence the target comes from, for the reports
   InputLocation where;
 };

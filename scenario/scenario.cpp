@@ -1869,11 +1869,13 @@ constexpr std::array<std::string_view, 12> kFitKeys = {
     "description", "global", "local", "max_evaluations", "time_budget", "global_share", "multistart", "profile",
     "profile_evaluations", "parameters", "targets", "variants"};
 constexpr std::array<std::string_view, 3> kFitVariantKeys = {"description", "parameters", "targets"};
-constexpr std::array<std::string_view, 6> kFitParameterKeys = {"parameter", "vehicle", "wheel", "crush", "initial",
-                                                               "bounds"};
-constexpr std::array<std::string_view, 15> kFitTargetKeys = {
+constexpr std::array<std::string_view, 11> kFitParameterKeys = {
+    "parameter", "vehicle", "wheel", "crush", "initial", "bounds", "prior", "prior_mean", "prior_sd", "prior_mode",
+    "prior_source"};
+constexpr std::array<std::string_view, 22> kFitTargetKeys = {
     "target", "vehicle", "tolerance_position", "tolerance_heading", "tolerance_displacement", "tolerance_rotation",
-    "point", "crush", "dv", "domega", "quantity", "lower", "upper", "tolerance", "source"};
+    "point", "crush", "dv", "domega", "quantity", "lower", "upper", "tolerance", "source", "speed", "edr", "sigma",
+    "sigma_position", "sigma_heading", "sigma_displacement", "sigma_rotation"};
 
 int positive_integer(const Table& t, std::string_view key, std::string_view example, long long max) {
   const toml::node* n = t.node->get(key);
@@ -1896,6 +1898,50 @@ double fit_value(const toml::node& n, const InputLocation& where, Dimension d, s
     return x;
   }
   return quantity_from(n, where, d).si;
+}
+
+// A parameter's prior (scenario/fit_def.h FitPriorDef): uniform over the bounds unless `prior`
+// says normal (prior_mean, prior_sd) or triangular (prior_mode); either of those cites its source.
+FitPriorDef read_fit_prior(const Table& t, Dimension d, std::string_view example, double lower, double upper) {
+  FitPriorDef pr;
+  const auto value = [&](std::string_view key) -> std::optional<double> {
+    const toml::node* n = t.node->get(key);
+    if (n == nullptr) return std::nullopt;
+    return fit_value(*n, key_location(t, key), d, example);
+  };
+  const std::optional<double> mean = value("prior_mean"), sd = value("prior_sd"), mode = value("prior_mode");
+  const std::string kind = t.node->get("prior") != nullptr ? req_choice(t, "prior", {"uniform", "normal", "triangular"}) : "uniform";
+  const auto unexpected = [&](std::string_view key, bool present) {
+    if (present) fail(key_location(t, key), std::string(key) + " does not belong to a " + kind + " prior");
+  };
+  if (kind == "uniform") {
+    unexpected("prior_mean", mean.has_value());
+    unexpected("prior_sd", sd.has_value());
+    unexpected("prior_mode", mode.has_value());
+    if (t.node->get("prior_source") != nullptr) pr.source = req_text(t, "prior_source", "the bounds' reason");
+    return pr;
+  }
+  if (t.node->get("prior_source") == nullptr) {
+    fail_missing(t, "prior_source", "where the " + kind + " prior comes from (a measurement, a published range)");
+  }
+  pr.source = req_text(t, "prior_source", "skid tests on the site, 0.72 +- 0.04 (report p. 3)");
+  if (kind == "normal") {
+    pr.kind = FitPriorKind::Normal;
+    unexpected("prior_mode", mode.has_value());
+    if (!mean) fail_missing(t, "prior_mean", "the normal prior's mean, such as " + std::string(example));
+    if (!sd) fail_missing(t, "prior_sd", "the normal prior's standard deviation (> 0)");
+    if (!(*sd > 0.0)) fail(key_location(t, "prior_sd"), "prior_sd must be > 0");
+    pr.mean = *mean;
+    pr.sd = *sd;
+    return pr;
+  }
+  pr.kind = FitPriorKind::Triangular;
+  unexpected("prior_mean", mean.has_value());
+  unexpected("prior_sd", sd.has_value());
+  if (!mode) fail_missing(t, "prior_mode", "the triangular prior's mode, within the bounds");
+  if (!(*mode >= lower && *mode <= upper)) fail(key_location(t, "prior_mode"), "prior_mode must lie within the bounds");
+  pr.mode = *mode;
+  return pr;
 }
 
 FitParameterDef read_fit_parameter(const Table& t, const Scenario& s) {
@@ -1947,6 +1993,7 @@ FitParameterDef read_fit_parameter(const Table& t, const Scenario& s) {
   }
   p.lower = fit_value((*a)[0], element_location(t, (*a)[0], "bounds", 0), kind->d, kind->example);
   p.upper = fit_value((*a)[1], element_location(t, (*a)[1], "bounds", 1), kind->d, kind->example);
+  p.prior = read_fit_prior(t, kind->d, kind->example, p.lower, p.upper);
   return p;
 }
 
@@ -1954,12 +2001,15 @@ FitTargetDef read_fit_target(const Table& t, const Scenario& s) {
   check_keys(t, kFitTargetKeys);
   FitTargetDef g;
   g.where = table_location(t);
-  const std::string kind = req_choice(t, "target", {"rest", "path_point", "impact_point", "dv", "domega", "bound"});
+  const std::string kind =
+      req_choice(t, "target", {"rest", "path_point", "impact_point", "dv", "domega", "bound", "speed", "edr_dv"});
   g.kind = kind == "rest"           ? FitTargetKind::Rest
            : kind == "path_point"   ? FitTargetKind::PathPoint
            : kind == "impact_point" ? FitTargetKind::ImpactPoint
            : kind == "dv"           ? FitTargetKind::Dv
            : kind == "domega"       ? FitTargetKind::Domega
+           : kind == "speed"        ? FitTargetKind::Speed
+           : kind == "edr_dv"       ? FitTargetKind::EdrDv
                                     : FitTargetKind::Bound;
   g.vehicle = req_vehicle_ref(t, "vehicle", s);
   auto tol = [&](std::string_view key, Dimension d) -> std::optional<double> {
@@ -1973,6 +2023,15 @@ FitTargetDef read_fit_target(const Table& t, const Scenario& s) {
   g.tolerance_heading_rad = tol("tolerance_heading", Dimension::Angle);
   g.tolerance_displacement_m = tol("tolerance_displacement", Dimension::Length);
   g.tolerance_rotation_rad = tol("tolerance_rotation", Dimension::Angle);
+  g.sigma_position_m = tol("sigma_position", Dimension::Length);
+  g.sigma_heading_rad = tol("sigma_heading", Dimension::Angle);
+  g.sigma_displacement_m = tol("sigma_displacement", Dimension::Length);
+  g.sigma_rotation_rad = tol("sigma_rotation", Dimension::Angle);
+  if (auto q = opt_quantity(t, "speed", Dimension::Speed)) {
+    if (!(q->si >= 0.0)) fail(q->where, "speed must be >= 0, got " + quote(q->text));
+    g.speed_mps = q->si;
+  }
+  if (t.node->get("edr") != nullptr) g.edr = req_text(t, "edr", "A");
   if (t.node->get("point") != nullptr) {
     if (g.kind == FitTargetKind::ImpactPoint) {
       g.point = req_choice(t, "point", {"centroid", "max_crush"}) == "centroid" ? CrushPoint::Centroid : CrushPoint::MaxCrush;
@@ -1995,13 +2054,15 @@ FitTargetDef read_fit_target(const Table& t, const Scenario& s) {
   }
   // The unit of `tolerance` follows the target: a length for points, a speed for Δv, an angular
   // rate for Δω, the bound quantity's for a bound.
-  const Dimension tol_d = g.kind == FitTargetKind::Dv       ? Dimension::Speed
+  const Dimension tol_d = g.kind == FitTargetKind::Dv || g.kind == FitTargetKind::Speed || g.kind == FitTargetKind::EdrDv
+                              ? Dimension::Speed
                           : g.kind == FitTargetKind::Domega ? Dimension::AngularRate
                           : g.kind == FitTargetKind::Bound  ? bound_d
                                                             : Dimension::Length;
   if (auto q = opt_quantity(t, "lower", bound_d)) g.lower = q->si;
   if (auto q = opt_quantity(t, "upper", bound_d)) g.upper = q->si;
   g.tolerance = tol("tolerance", tol_d);
+  g.sigma = tol("sigma", tol_d);
   if (t.node->get("source") != nullptr) g.source = req_text(t, "source", "rate gyro at the CG (laboratory)");
   return g;
 }

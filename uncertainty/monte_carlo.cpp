@@ -644,4 +644,11 @@ bool same_result(const McResult& a, const McResult& b) {
          same_correction(a.correction, b.correction) && a.runs == b.runs;
 }
 
+scenario::CorridorDef default_corridor(const scenario::Scenario& s) {
+  if (s.uncertainty && s.uncertainty->corridor && s.uncertainty->corridor->model != scenario::CorridorModel::None) {
+    return *s.uncertainty->corridor;
+  }
+  return scenario::paper_corridor();
+}
+
 }  // namespace crashfit::uncertainty

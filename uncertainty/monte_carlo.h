@@ -229,6 +229,10 @@ struct McResult {
   std::uint64_t merged_shards = 0;  // 0 for a direct run
 };
 
+// The corridor a study applies when none is asked for: [uncertainty.corridor] when it names one,
+// else the paper's (Figures 21 and 22): the EDRs' accuracy is part of the uncertainty.
+scenario::CorridorDef default_corridor(const scenario::Scenario& s);
+
 // Runs the Monte Carlo. Throws InputError (make_plan; trials outside 1..kMaxTrials; a shard K/N
 // with K >= N). Never throws for a failed trial.
 McResult run_monte_carlo(const scenario::Scenario& s, const McConfig& cfg);

@@ -1,0 +1,156 @@
+#pragma once
+// The posterior of the event (issue 15): what the evidence says about the free parameters of
+// [fit], and about every quantity they determine, as a distribution rather than a tuned point.
+//
+//   p(θ | evidence) ∝ p(θ) · Π_i N(simulated_i(θ) − documented_i; 0, σ_i²)
+//
+// θ are the fit's free parameters (optimizer/fit_problem.h), each with its prior
+// (scenario::FitPriorDef: uniform over the bounds unless the file gives a normal truncated to them
+// or a triangular on them). Each target's residual is Gaussian with σ its tolerance unless the
+// target states its own sigma (docs/scenario-format.md), so log p = log prior − ½ Σ z_i², with
+// z_i = (simulated − documented)/σ: the fit's objective with σ in place of the tolerance. The
+// simulator is the full event: impulse model and trajectories to rest (sim/event.h). A parameter
+// combination the simulator refuses (an impact that does not close, a trajectory the integrator
+// cannot finish) is a failed evaluation: rejected and counted, never a penalty (a penalty would put
+// probability where the model does not work; ../shared/notes/inference.md).
+//
+// The sampler is the affine-invariant ensemble sampler (uncertainty/ensemble_sampler.h),
+// deterministic from [scenario] seed and bit-identical for any thread count. The derived
+// quantities (impact speeds, Δv, PDOF, Δω, closing speed, energy lost) need only the impulse
+// stage of each stored draw; the posterior predictive of each target needs the whole event, on
+// nearly independent draws (every walker of every ensemble at steps spaced by the autocorrelation
+// time).
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "optimizer/fit_problem.h"
+#include "uncertainty/ensemble_sampler.h"
+#include "uncertainty/mcmc_diagnostics.h"
+#include "uncertainty/posterior_part.h"
+#include "units/units.h"
+
+namespace crashfit::inference {
+
+struct PosteriorDef {
+  std::size_t walkers = 0;          // W per ensemble; 0: 2·max(d, 4) for d free parameters
+  std::uint64_t ensembles = 0;      // K independent ensembles (the chains R̂ compares)
+  std::uint64_t draws = 0;          // stored draws in all: steps per ensemble = draws/(K·W)
+  std::uint64_t warmup_steps = 0;   // discarded steps per ensemble; 0: as many as the stored steps
+  std::optional<double> target_ess; // end early when min(bulk, tail ESS) reaches it
+  unsigned threads = 0;             // 0: oneTBB's default concurrency
+  std::size_t predictive_draws = 0; // nearly independent draws simulated to rest for the predictive
+  std::size_t prior_draws = 0;      // prior draws for the prior's interval of every quantity
+  double rhat_warn = 0.0;           // warn when a quantity's R̂ exceeds it
+};
+// walkers = 0 (2·max(d, 4): Goodman & Weare need W > d, emcee recommends W >= 2d, and a few more
+//   than 2d keep the stretch move from collapsing into a subspace in small d);
+// ensembles = 4 (Vehtari et al. 2021 recommend at least 4 chains for R̂);
+// draws = 40000 stored draws (about 80000 event evaluations with the warm-up: ~1 min of one core
+//   at the bundled scenario's ~0.7 ms per event; docs/performance.md);
+// warmup_steps = 0 (as many discarded steps as stored ones: starts dispersed over the prior need
+//   a burn-in of many autocorrelation times);
+// target_ess = none (the run ends on its draws);
+// predictive_draws = 200 (the predictive's 5-95 % band to about ±2 % in probability);
+// prior_draws = 4000 (the prior's 2.5/97.5 % quantiles to about ±0.5 % in probability);
+// rhat_warn = 1.01 (Vehtari et al. 2021). PosteriorDef{} != posterior_defaults(): the zeros of
+// walkers and warmup_steps are rules, the others are set by the function.
+PosteriorDef posterior_defaults();
+
+// A quantity's prior interval (the central 95 %) beside its posterior summary.
+struct QuantityResult {
+  std::string name;  // e.g. "buick.speed", "buick.impact_speed_mps"
+  units::Dimension dimension = units::Dimension::Speed;
+  std::string prior;         // e.g. "uniform", "normal(0.72, 0.04)", "derived"
+  double prior_q025 = 0.0;   // SI
+  double prior_q975 = 0.0;
+  uncertainty::Summary summary;  // SI
+  bool ok = true;  // false: some draw gave no value (the impact stage failed); summary not filled
+};
+
+// The posterior predictive of one residual of one target: the simulated value over nearly
+// independent draws, against the documented one.
+struct PredictiveResult {
+  std::string target;    // e.g. "chevy.rest"
+  std::string residual;  // e.g. "displacement"
+  units::Dimension dimension = units::Dimension::Length;
+  double documented = 0.0;  // SI
+  double sigma = 0.0;       // the likelihood's σ, SI
+  std::size_t draws = 0;    // simulated successfully
+  double mean = 0.0;
+  double sd = 0.0;
+  double q05 = 0.0;
+  double q95 = 0.0;
+};
+
+// A statement about one quantity, e.g. "buick.speed > 30 mph".
+struct Statement {
+  std::string text;      // as given
+  std::size_t quantity = 0;  // into the parameters, then the derived quantities
+  bool greater = true;   // > or >= (ties have probability zero for a continuous posterior)
+  double value_si = 0.0;
+};
+struct ProbabilityResult {
+  Statement statement;
+  uncertainty::Probability probability;
+};
+
+struct EventPosterior {
+  uncertainty::PosteriorPart part;
+  std::vector<QuantityResult> parameters;
+  std::vector<QuantityResult> derived;
+  std::vector<PredictiveResult> predictive;
+  std::vector<ProbabilityResult> probabilities;
+  std::uint64_t evaluations = 0;  // of the event, by the sampler (starts, warm-up and sampling)
+  std::uint64_t failed = 0;       // evaluations whose simulation failed (rejected, counted)
+  double acceptance = 0.0;        // of the sampling phase
+  double wall_s = 0.0;
+  std::vector<std::string> warnings;  // R̂ above rhat_warn, a target ESS not reached, ...
+};
+
+// The names and dimensions of the derived quantities of a problem, in the order of
+// EventPosterior::derived: per vehicle of the impact "<id>.impact_speed_mps", "<id>.dv_cg_x_mps",
+// "<id>.dv_cg_y_mps", "<id>.dv_cg_mps", "<id>.pdof_rad", "<id>.domega_radps", then
+// "closing_speed_mps" (|v1 − v2| of the CGs before the impact) and "energy_lost_j".
+struct DerivedName {
+  std::string name;
+  units::Dimension dimension;
+};
+std::vector<DerivedName> derived_names(const optimizer::FitProblem& problem);
+
+// The derived quantities of θ (impulse stage only), into out[0 .. derived_names().size()); false
+// when the impact stage fails for θ (out then NaN).
+bool derived_values(const optimizer::FitProblem& problem, const double* theta, double* out);
+
+// The log density of θ (log prior − ½ χ²), for the sampler and the tests.
+uncertainty::Evaluation log_posterior(const optimizer::FitProblem& problem, const double* theta);
+
+// The sampler's target: the box of the bounds, the log density, the prior's sampler.
+uncertainty::Target posterior_target(const optimizer::FitProblem& problem);
+
+// A statement "NAME > VALUE UNIT" (or >=, <, <=) about a parameter or a derived quantity (its
+// name with or without the unit suffix, e.g. "buick.impact_speed"). Throws InputError (key
+// "--probability") naming what was expected: an unknown name (with the names), an operator, or a
+// value of the wrong dimension.
+Statement parse_statement(const std::string& text, const optimizer::FitProblem& problem);
+
+// Runs the sampler with `cfg` (its seed, version, hash and names are the caller's; the rest from
+// def) and summarises. Throws InputError for an invalid configuration; a failed simulation is
+// never fatal. A run whose walkers found no start is returned with part.status InitFailed and no
+// summaries.
+EventPosterior run_event_posterior(const optimizer::FitProblem& problem, const PosteriorDef& def,
+                                   const uncertainty::SamplerConfig& cfg, const std::vector<Statement>& statements);
+
+// The summaries (parameters, derived, predictive, probabilities, warnings) of a complete part, as
+// run_event_posterior makes them: for a part merged from shards.
+EventPosterior summarise_event_posterior(const optimizer::FitProblem& problem, const PosteriorDef& def,
+                                         uncertainty::PosteriorPart part, const std::vector<Statement>& statements);
+
+// The sampler configuration of a posterior run (walkers, ensembles, steps, warm-up from def and
+// the dimension) without the caller's identity fields. Throws InputError when draws is smaller
+// than 4 steps of every walker.
+uncertainty::SamplerConfig sampler_config(const optimizer::FitProblem& problem, const PosteriorDef& def);
+
+}  // namespace crashfit::inference

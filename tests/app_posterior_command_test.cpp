@@ -1,0 +1,127 @@
+// `crashfit posterior` (app/posterior_command.cpp): the JSON keys of issue 15, shards that merge
+// into exactly the single run, the EDR's corrected Δv as evidence with the Monte Carlo's σ, priors
+// from the file, and bad input as exit 2 with the key named.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/cli.h"
+#include "tests/support/iptm.h"
+
+namespace crashfit {
+namespace {
+
+using test_support::CliRun;
+using test_support::read;
+using test_support::run;
+
+const std::string& kIptm = test::kIptmScenario;
+
+// A copy of the bundled scenario with `extra` appended (more [[fit...]] entries) and one text
+// replaced, in a temporary file.
+std::string variant(const std::string& name, const std::string& extra, const std::string& from = "",
+                    const std::string& to = "") {
+  std::string text = read(kIptm);
+  if (!from.empty()) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << "the bundled scenario no longer contains: " << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  text += extra;
+  const auto path = (std::filesystem::temp_directory_path() / ("crashfit_posterior_" + name + ".toml")).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+// The result without what depends on how it ran (wall time, threads).
+nlohmann::json result_of(const std::string& text) {
+  nlohmann::json j = nlohmann::json::parse(text);
+  j.erase("wall_s");
+  j.erase("threads");
+  return j;
+}
+
+TEST(PosteriorCommand, JsonHasTheIssuesKeysAndShardsMergeIntoTheSingleRun) {
+  const std::vector<std::string> common = {"--draws", "320", "--warmup", "10", "--json", "--probability", "buick.speed > 30 mph"};
+  std::vector<std::string> single = {"posterior", kIptm};
+  single.insert(single.end(), common.begin(), common.end());
+  const CliRun r = run(single);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"parameters", "derived", "draws", "walkers", "failed", "acceptance", "wall_s", "probabilities", "predictive"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  ASSERT_EQ(j["parameters"].size(), 5u);
+  for (const auto& q : j["parameters"]) {
+    for (const char* key : {"name", "prior", "mean", "median", "q025", "q975", "q05", "q95", "rhat", "ess_bulk", "ess_tail"})
+      EXPECT_TRUE(q.contains(key)) << key << " " << q.dump();
+    EXPECT_LE(q["q025"].get<double>(), q["median"].get<double>());
+    EXPECT_LE(q["median"].get<double>(), q["q975"].get<double>());
+  }
+  bool dv = false;
+  for (const auto& q : j["derived"]) dv = dv || q["name"] == "chevy.dv_cg_mps";
+  EXPECT_TRUE(dv);
+  EXPECT_EQ(j["draws"].get<std::uint64_t>(), 320u);
+  ASSERT_EQ(j["probabilities"].size(), 1u);
+
+  const auto dir = std::filesystem::temp_directory_path() / "crashfit_posterior_shards";
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> merge = {"posterior", kIptm, "--merge"};
+  for (const char* shard : {"1/2", "0/2"}) {
+    std::vector<std::string> args = {"posterior", kIptm, "--draws", "320", "--warmup", "10", "--shard", shard, "--threads", "1"};
+    const CliRun s = run(args);
+    ASSERT_EQ(s.code, 0) << s.err;
+    const std::string part = (dir / (std::string("part") + shard[0] + ".json")).string();
+    std::ofstream(part) << s.out;
+    merge.push_back(part);
+  }
+  merge.insert(merge.end(), common.begin(), common.end());
+  const CliRun m = run(merge);
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_EQ(result_of(m.out), result_of(r.out));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PosteriorCommand, EdrDvTargetTakesItsSigmaFromTheMonteCarlo) {
+  const std::string path = variant("edr", "\n[[fit.targets]]\ntarget = \"edr_dv\"\nvehicle = \"chevy\"\nedr = \"C\"\n"
+                                          "[[fit.targets]]\ntarget = \"speed\"\nvehicle = \"buick\"\nspeed = \"27 mph\"\n"
+                                          "tolerance = \"2 mph\"\nsigma = \"3 mph\"\n");
+  const CliRun r = run({"posterior", path, "--draws", "320", "--warmup", "10", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("EDR C of chevy: sigma of the corrected dv from the Monte Carlo"), std::string::npos) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  int edr_rows = 0;
+  for (const auto& p : j["predictive"]) {
+    if (p["target"] == "chevy.edr_C") {
+      ++edr_rows;
+      EXPECT_GT(p["sigma"].get<double>(), 0.0);
+    }
+    if (p["target"] == "buick.speed") EXPECT_NEAR(p["sigma"].get<double>(), 3 * 0.44704, 1e-12);  // sigma, not the tolerance
+  }
+  EXPECT_EQ(edr_rows, 2);  // x and y
+  std::filesystem::remove(path);
+}
+
+TEST(PosteriorCommand, BadInputIsExitTwoAndNamesTheKey) {
+  const auto expect_bad = [](const std::vector<std::string>& args, const std::string& says) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+  };
+  expect_bad({"posterior", kIptm, "--draws", "10"}, "--draws");
+  expect_bad({"posterior", kIptm, "--draws", "320", "--probability", "ford.speed > 3 mph"}, "unknown quantity \"ford.speed\"");
+  expect_bad({"posterior", kIptm, "--draws", "320", "--shard", "5/2"}, "--shard");
+  expect_bad({"posterior", kIptm, "--draws", "320", "--shard", "0/2", "--json"}, "--shard");
+  const std::string no_source = variant("no_source", "", "bounds = [0.55, 0.9]", "bounds = [0.55, 0.9]\nprior = \"normal\"\nprior_mean = 0.75\nprior_sd = 0.05");
+  expect_bad({"posterior", no_source, "--draws", "320"}, "prior_source");
+  const std::string mode = variant("mode", "", "bounds = [0.55, 0.9]",
+                                   "bounds = [0.55, 0.9]\nprior = \"triangular\"\nprior_mode = 0.95\nprior_source = \"x\"");
+  expect_bad({"posterior", mode, "--draws", "320"}, "prior_mode");
+  const std::string unknown_edr = variant("unknown_edr", "\n[[fit.targets]]\ntarget = \"edr_dv\"\nvehicle = \"chevy\"\nedr = \"Z\"\n");
+  expect_bad({"posterior", unknown_edr, "--draws", "320"}, "unknown EDR \"Z\"");
+  for (const auto& p : {no_source, mode, unknown_edr}) std::filesystem::remove(p);
+}
+
+}  // namespace
+}  // namespace crashfit
