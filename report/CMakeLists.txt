@@ -7,3 +7,4 @@ target_link_libraries(crashfit_report PUBLIC crashfit_sim crashfit_edr crashfit_
 target_sources(crashfit_report PRIVATE fit_report.cpp)  # crashfit fit: report/fit_report.cpp
 target_link_libraries(crashfit_report PUBLIC crashfit_optimizer)
 crashfit_precompile_headers(crashfit_report <nlohmann/json.hpp>)
+target_sources(crashfit_report PRIVATE posterior_plots.cpp)  # the posterior's corner and trace plots: report/posterior_plots.cpp
