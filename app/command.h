@@ -43,6 +43,12 @@ int report_impact_refusal(const scenario::Scenario& s, const sim::ImpactStage& s
 int report_failed_fit(const optimizer::FitProblem& problem, const optimizer::FitResult& r, units::DisplaySystem display,
                       std::ostream& err);
 
+// The fit problem of a scenario's [fit] (or its variant), checked, with the Monte Carlo's σ of
+// every edr_dv target that gives no tolerance (inference/edr_evidence.h); each such σ is named on
+// `err`. Shared by fit, posterior and report.
+optimizer::FitProblem fit_problem_for(const scenario::Scenario& s, const std::string& variant, units::DisplaySystem display,
+                                      std::ostream& err, unsigned threads = 0);
+
 // The display units: the --units flag ("us"/"si") when given, else the scenario's.
 units::DisplaySystem display_system(const scenario::Scenario& s, const std::string& flag);
 

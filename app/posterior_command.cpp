@@ -9,7 +9,6 @@
 #include "app/command.h"
 #include "app/version.h"
 #include "geom/sha256.h"
-#include "inference/edr_evidence.h"
 #include "inference/event_posterior.h"
 #include "optimizer/fit.h"
 #include "report/posterior_report.h"
@@ -59,14 +58,7 @@ std::string read_text(const std::string& path) {
 
 int run_posterior(const PosteriorOptions& o, std::ostream& out, std::ostream& err) {
   const scenario::Scenario s = load_scenario(o.scenario, err, o.vehicles);
-  const scenario::FitDef def = optimizer::fit_configuration(s, o.variant);
-  optimizer::FitProblem problem = optimizer::make_fit_problem(s, def);
-  for (const inference::EdrSpread& e : inference::fill_edr_tolerances(problem, o.threads)) {
-    err << "crashfit: EDR " << e.edr << " of " << e.vehicle << ": sigma of the corrected dv from the Monte Carlo ("
-        << e.trials_ok << " trials, corridor " << e.corridor << "): "
-        << units::format_quantity(e.sigma_x_mps, units::Dimension::Speed, display_system(s, o.units)) << " along x, "
-        << units::format_quantity(e.sigma_y_mps, units::Dimension::Speed, display_system(s, o.units)) << " along y\n";
-  }
+  optimizer::FitProblem problem = fit_problem_for(s, o.variant, display_system(s, o.units), err, o.threads);
   inference::PosteriorDef pd = inference::posterior_defaults();
   if (o.draws > 0) pd.draws = o.draws;
   if (o.walkers > 0) pd.walkers = o.walkers;
@@ -122,8 +114,13 @@ int run_posterior(const PosteriorOptions& o, std::ostream& out, std::ostream& er
   }
   if (!o.out_dir.empty()) {
     make_output_dir(o.out_dir);
-    write_file(std::filesystem::path(o.out_dir) / "posterior.json", report::posterior_json(problem, r, kVersion).dump(2) + "\n");
-    if (!o.json) out << "\nWrote " << o.out_dir << "/posterior.json\n";
+    const std::filesystem::path dir(o.out_dir);
+    write_file(dir / "posterior.json", report::posterior_json(problem, r, kVersion).dump(2) + "\n");
+    if (!r.parameters.empty()) {
+      write_file(dir / "posterior_corner.svg", report::posterior_corner_svg(problem, r, display));
+      write_file(dir / "posterior_trace.svg", report::posterior_trace_svg(problem, r, display));
+    }
+    if (!o.json) out << "\nWrote " << o.out_dir << "/posterior.json, posterior_corner.svg and posterior_trace.svg\n";
   }
   if (o.json) {
     for (const std::string& w : r.warnings) err << "crashfit: warning: " << w << "\n";
@@ -166,7 +163,7 @@ Command add_posterior_command(CLI::App& parent) {
   cmd->add_option("--merge", o->merge, "Summarise these partial results of --shard (exactly the single run's result)");
   add_units_option(*cmd, o->units);
   add_vehicles_option(*cmd, o->vehicles);
-  cmd->add_option("--out", o->out_dir, "Write posterior.json into this directory");
+  cmd->add_option("--out", o->out_dir, "Write posterior.json, posterior_corner.svg and posterior_trace.svg into this directory");
   cmd->add_flag("--json", o->json, "Write SI JSON instead of the table");
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_posterior(*o, out, err); }};
 }

@@ -12,6 +12,7 @@
 #include "app/version.h"
 #include "edr/position_map.h"
 #include "edr/scenario_correction.h"
+#include "inference/event_posterior.h"
 #include "optimizer/fit.h"
 #include "report/html_report.h"
 #include "geom/sha256.h"
@@ -28,6 +29,7 @@ struct ReportOptions {
   std::string vehicles;  // --vehicles: the spec table for `spec` keys
   std::string out_dir;
   std::string fit_variant;
+  long long posterior_draws = -1;  // -1: inference::posterior_defaults().draws; 0: no posterior
 };
 
 // A word as a POSIX shell reads it back: bare when it holds only characters the shell leaves
@@ -91,7 +93,7 @@ int run_report(const ReportOptions& o, std::ostream& out, std::ostream& err) {
   }
   if (s.fit) {
     const scenario::FitDef def = optimizer::fit_configuration(s, o.fit_variant);
-    optimizer::FitProblem problem = optimizer::make_fit_problem(s, def);
+    optimizer::FitProblem problem = fit_problem_for(s, o.fit_variant, display, err);
     optimizer::FitProgress fit_progress;
     if (progress) {
       fit_progress = [&](const char* name, int done, int budget) {
@@ -100,6 +102,21 @@ int run_report(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     }
     optimizer::FitResult result = optimizer::run_fit(problem, optimizer::fit_options(def), fit_progress);
     c.fit = report::fit_case(std::move(problem), std::move(result));
+    if (o.posterior_draws != 0) {
+      inference::PosteriorDef pd = inference::posterior_defaults();
+      if (o.posterior_draws > 0) pd.draws = static_cast<std::uint64_t>(o.posterior_draws);
+      uncertainty::SamplerConfig cfg = inference::sampler_config(c.fit->problem, pd);
+      cfg.seed = s.seed;
+      cfg.crashfit_version = kVersion;
+      cfg.scenario_sha256 = geom::sha256_hex(s.text);
+      if (progress) {
+        cfg.progress = [&](std::uint64_t done, std::uint64_t total) {
+          stage("the posterior, step " + std::to_string(done) + " of " + std::to_string(total));
+        };
+      }
+      c.posterior = inference::run_event_posterior(c.fit->problem, pd, cfg, {});
+      for (const std::string& w : c.posterior->warnings) err << "crashfit: warning: posterior: " << w << "\n";
+    }
   } else if (!o.fit_variant.empty()) {
     (void)optimizer::fit_configuration(s, o.fit_variant);  // the InputError for a missing [fit]
   }
@@ -109,7 +126,8 @@ int run_report(const ReportOptions& o, std::ostream& out, std::ostream& err) {
   p.scenario_sha256 = geom::sha256_hex(s.text);
   p.command_line = "crashfit report " + shell_word(o.scenario) + " --out " + shell_word(o.out_dir) +
                    (o.units.empty() ? "" : " --units " + o.units) +
-                   (o.fit_variant.empty() ? "" : " --fit-variant " + shell_word(o.fit_variant));
+                   (o.fit_variant.empty() ? "" : " --fit-variant " + shell_word(o.fit_variant)) +
+                   (o.posterior_draws >= 0 ? " --posterior-draws " + std::to_string(o.posterior_draws) : "");
   p.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (progress) err << "\r\033[K" << std::flush;  // the progress line gives way to the results
@@ -155,6 +173,9 @@ Command add_report_command(CLI::App& parent) {
   add_units_option(*cmd, o->units);
   add_vehicles_option(*cmd, o->vehicles);
   cmd->add_option("--fit-variant", o->fit_variant, "Run the fit as [fit.variants.NAME] (crashfit fit --variant)");
+  cmd->add_option("--posterior-draws", o->posterior_draws,
+                  "Stored draws of the posterior section (crashfit posterior --draws; default 40000; 0 leaves it out)")
+      ->check(CLI::Range(0LL, 100000000LL));
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_report(*o, out, err); }};
 }
 

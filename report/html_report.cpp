@@ -1,5 +1,7 @@
 #include "report/html_report.h"
 
+#include "report/posterior_report.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -719,6 +721,30 @@ std::string fit_section(const FitCase& f, const Display& d, const std::string& v
   return out + "</section>\n";
 }
 
+std::string posterior_section(const optimizer::FitProblem& p, const inference::EventPosterior& r, const Display& d) {
+  std::string out = "<section id=\"posterior\"><h2>Posterior: what the evidence determines</h2>\n";
+  out += "<p>The free parameters of the fit as a distribution given its targets, on the full simulator: each target's "
+         "residual Gaussian with its tolerance (or its own sigma) as σ, each parameter's prior as the file gives it "
+         "(uniform over its bounds unless stated). " + xml_escape(sampler_line(r)) + "</p>\n";
+  for (const auto& w : r.warnings) out += "<p class=\"failed\">Warning: " + xml_escape(w) + "</p>\n";
+  if (r.parameters.empty()) return out + "</section>\n";
+  out += html_table(posterior_quantity_table(p, r, d.sys),
+                    "Each quantity: its prior's central 95 % beside the posterior's median and central 95 % and 90 % intervals");
+  if (!r.predictive.empty()) {
+    out += html_table(posterior_predictive_table(r, d.sys), "The posterior predictive of every target (" +
+                                                                std::to_string(r.predictive.front().draws) +
+                                                                " nearly independent draws simulated to rest)");
+  }
+  for (const std::string& line : probability_lines(r)) out += "<p>" + xml_escape(line) + "</p>\n";
+  out += "<figure>" + posterior_corner_svg(p, r, d.sys) +
+         "<figcaption>Corner plot: each parameter's marginal (2.5, 50 and 97.5 % marked, the prior's 95 % shaded, a documented "
+         "speed as a reference line) and every pair's scatter. Separate clouds are separate modes.</figcaption></figure>\n";
+  out += "<figure>" + posterior_trace_svg(p, r, d.sys) +
+         "<figcaption>Trace of every parameter: one line per ensemble (the walkers' average, the chains R̂ compares). "
+         "Ensembles that stay apart have not mixed.</figcaption></figure>\n";
+  return out + "</section>\n";
+}
+
 std::string maps_section(const CaseResults& c, const MapCase& m, const Display& d) {
   const scenario::Scenario& s = *c.scenario;
   std::string out = "<section id=\"maps\"><h2>Where an EDR can be trusted: position maps</h2>\n";
@@ -1001,7 +1027,8 @@ std::string html_report(const CaseResults& c, const Provenance& p, DisplaySystem
           "<nav><a href=\"#summary\">Summary</a><a href=\"#plan\">Plan view</a><a href=\"#correction\">EDR correction</a>"
           "<a href=\"#impact\">Impact</a><a href=\"#rest\">Rest</a>" +
           std::string(c.monte_carlo ? "<a href=\"#monte-carlo\">Monte Carlo</a>" : "") +
-          std::string(c.fit ? "<a href=\"#fit\">Fit</a>" : "") + std::string(c.maps ? "<a href=\"#maps\">EDR maps</a>" : "") +
+          std::string(c.fit ? "<a href=\"#fit\">Fit</a>" : "") +
+          std::string(c.fit && c.posterior ? "<a href=\"#posterior\">Posterior</a>" : "") + std::string(c.maps ? "<a href=\"#maps\">EDR maps</a>" : "") +
           "<a href=\"#provenance\">Provenance</a></nav></header>\n<main>\n";
   page += summary_section(c, d);
   page += plan_section(c, d, def);
@@ -1010,6 +1037,7 @@ std::string html_report(const CaseResults& c, const Provenance& p, DisplaySystem
   page += rest_section(c, d);
   if (c.monte_carlo) page += monte_carlo_section(*c.monte_carlo, d, def, p.version);
   if (c.fit) page += fit_section(*c.fit, d, p.version);
+  if (c.fit && c.posterior) page += posterior_section(c.fit->problem, *c.posterior, d);
   if (c.maps) page += maps_section(c, *c.maps, d);
   page += provenance_section(c, p);
   page += "</main>\n<script>" + std::string(kScript) + "</script>\n</body>\n</html>\n";

@@ -16,7 +16,8 @@
 // [uncertainty], the Monte Carlo (uncertainty/monte_carlo.h) with its histograms; when it has
 // [fit], the fit (optimizer/fit.h): the configuration and its targets, the profiles (table and
 // pictures), residuals, the convergence trace and the cross-check of the fitted Δv against the
-// EDRs; the EDR position maps of `crashfit map` when the scenario has EDRs and an accelerometer at
+// EDRs; then the posterior of the same configuration (each quantity's posterior intervals beside
+// its prior's, R̂ and ESS, the predictive of each target, the corner and trace plots); the EDR position maps of `crashfit map` when the scenario has EDRs and an accelerometer at
 // the CG; and the provenance: the crashfit version, the SHA-256 of the scenario file, the seed, the
 // solver tolerances, the wall time and the command line that reproduces the page.
 //
@@ -35,6 +36,7 @@
 #include "edr/correction.h"
 #include "edr/scenario_correction.h"
 #include "edr/position_map.h"
+#include "inference/event_posterior.h"
 #include "optimizer/fit.h"
 #include "report/fit_report.h"
 #include "report/map_report.h"
@@ -77,6 +79,9 @@ struct CaseResults {
   std::optional<uncertainty::McResult> monte_carlo;   // nullopt: the scenario has no [uncertainty]
   std::optional<FitCase> fit;                         // nullopt: the scenario has no [fit]
   std::optional<MapCase> maps;                        // nullopt: no EDRs, or no accelerometer truth
+  // The posterior of the fit's configuration (inference/event_posterior.h); nullopt: no [fit], or
+  // not asked for (crashfit report --posterior-draws 0).
+  std::optional<inference::EventPosterior> posterior;
 };
 
 // How the page was made.

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "report/fit_report.h"
-#include "report/table.h"
+#include "report/posterior_plots.h"
 
 namespace crashfit::report {
 
@@ -71,21 +71,7 @@ double posterior_display(const optimizer::FitProblem& p, std::size_t i, units::D
   return u.empty() ? si : units::from_si(si, u);
 }
 
-std::string posterior_table(const optimizer::FitProblem& p, const inference::EventPosterior& r, units::DisplaySystem sys,
-                            const std::string& version) {
-  std::string out = "crashfit " + version + " posterior: " + p.base.name + (p.variant.empty() ? "" : ", variant " + p.variant) + "\n";
-  if (!p.description.empty()) out += "evidence: " + p.description + "\n";
-  const uncertainty::PosteriorPart& part = r.part;
-  const std::uint64_t stored = part.runs.empty() ? 0 : part.runs.front().stored_steps;
-  out += "sampler: affine-invariant ensemble (Goodman & Weare 2010), " + std::to_string(part.ensembles) + " ensembles x " +
-         std::to_string(part.walkers) + " walkers, " + std::to_string(part.warmup_steps) + " warm-up + " + std::to_string(stored) +
-         " stored steps; seed " + std::to_string(part.seed) + "\n";
-  out += "evaluations: " + std::to_string(r.evaluations) + " events simulated, " + std::to_string(r.failed) +
-         " failed (rejected and counted); acceptance " + fixed(r.acceptance, 3) + "; " + fixed(r.wall_s, 1) + " s\n\n";
-  if (r.parameters.empty()) {
-    for (const auto& w : r.warnings) out += "warning: " + w + "\n";
-    return out;
-  }
+Table posterior_quantity_table(const optimizer::FitProblem& p, const inference::EventPosterior& r, units::DisplaySystem sys) {
   Table t;
   t.header = {"quantity", "unit", "prior", "prior 95 %", "median", "95 % interval", "90 % interval", "mean", "R-hat", "ESS bulk",
               "ESS tail"};
@@ -110,30 +96,90 @@ std::string posterior_table(const optimizer::FitProblem& p, const inference::Eve
     }
     t.rows.push_back(row);
   }
-  out += render(t);
-  if (!r.predictive.empty()) {
-    out += "\nposterior predictive (" + std::to_string(r.predictive.front().draws) +
-           " nearly independent draws simulated to rest):\n";
-    Table pt;
-    pt.header = {"target", "residual", "unit", "documented", "sigma", "simulated mean", "5-95 %"};
-    pt.right_align = {false, false, false, true, true, true, true};
-    for (const auto& pr : r.predictive) {
-      const std::string u = pr.dimension == Dimension::Angle ? "deg" : std::string(units::display_unit(pr.dimension, sys));
-      const int dec = decimals_for(u) + 1;
-      const auto v = [&](double si) { return fixed(u.empty() ? si : units::from_si(si, u), dec); };
-      pt.rows.push_back({pr.target, pr.residual, u, v(pr.documented), v(pr.sigma), v(pr.mean), "[" + v(pr.q05) + ", " + v(pr.q95) + "]"});
-    }
-    out += render(pt);
+  return t;
+}
+
+Table posterior_predictive_table(const inference::EventPosterior& r, units::DisplaySystem sys) {
+  Table pt;
+  pt.header = {"target", "residual", "unit", "documented", "sigma", "simulated mean", "5-95 %"};
+  pt.right_align = {false, false, false, true, true, true, true};
+  for (const auto& pr : r.predictive) {
+    const std::string u = pr.dimension == Dimension::Angle ? "deg" : std::string(units::display_unit(pr.dimension, sys));
+    const int dec = decimals_for(u) + 1;
+    const auto v = [&](double si) { return fixed(u.empty() ? si : units::from_si(si, u), dec); };
+    pt.rows.push_back({pr.target, pr.residual, u, v(pr.documented), v(pr.sigma), v(pr.mean), "[" + v(pr.q05) + ", " + v(pr.q95) + "]"});
   }
+  return pt;
+}
+
+std::vector<std::string> probability_lines(const inference::EventPosterior& r) {
+  std::vector<std::string> out;
   for (const auto& pr : r.probabilities) {
-    out += "\nP(" + pr.statement.text + ") = " + fixed(pr.probability.p, 4) +
-           (std::isfinite(pr.probability.mcse) ? " +- " + fixed(pr.probability.mcse, 4) + " (MCSE)"
-                                               : " (every draw agrees: within about " +
-                                                     units::format_number(1.0 / static_cast<double>(pr.probability.draws), 2) + ")") +
-           "\n";
+    out.push_back("P(" + pr.statement.text + ") = " + fixed(pr.probability.p, 4) +
+                  (std::isfinite(pr.probability.mcse)
+                       ? " +- " + fixed(pr.probability.mcse, 4) + " (MCSE)"
+                       : " (every draw agrees: within about " +
+                             units::format_number(1.0 / static_cast<double>(pr.probability.draws), 2) + ")"));
   }
-  out += "\nThe intervals are the posterior's central 95 % and 90 %; the prior's 95 % beside them shows what the evidence "
-         "determined. Each target's σ is its tolerance unless it states sigma; the event model's own error is not in σ.\n";
+  return out;
+}
+
+std::string sampler_line(const inference::EventPosterior& r) {
+  const uncertainty::PosteriorPart& part = r.part;
+  const std::uint64_t stored = part.runs.empty() ? 0 : part.runs.front().stored_steps;
+  return "Affine-invariant ensemble sampler (Goodman & Weare 2010): " + std::to_string(part.ensembles) + " ensembles of " +
+         std::to_string(part.walkers) + " walkers, " + std::to_string(part.warmup_steps) + " warm-up and " +
+         std::to_string(stored) + " stored steps, seed " + std::to_string(part.seed) + "; " + std::to_string(r.evaluations) +
+         " events simulated, " + std::to_string(r.failed) + " failed (rejected and counted); acceptance " +
+         fixed(r.acceptance, 3) + "; " + fixed(r.wall_s, 1) + " s.";
+}
+
+std::string posterior_corner_svg(const optimizer::FitProblem& p, const inference::EventPosterior& r, units::DisplaySystem sys) {
+  std::vector<PosteriorAxis> axes;
+  for (std::size_t i = 0; i < r.parameters.size(); ++i) {
+    PosteriorAxis a;
+    const std::string u = posterior_unit(p, i, sys);
+    a.label = p.parameters[i].name + (u.empty() ? "" : " (" + u + ")");
+    for (double x : uncertainty::parameter_draws(r.part, i)) a.values.push_back(posterior_display(p, i, sys, x));
+    a.prior_lo = posterior_display(p, i, sys, r.parameters[i].prior_q025);
+    a.prior_hi = posterior_display(p, i, sys, r.parameters[i].prior_q975);
+    if (p.parameters[i].def.kind == scenario::FitParameterKind::Speed) {
+      for (const auto& e : p.base.evidence.impact_speeds)
+        if (e.vehicle == p.parameters[i].def.vehicle) a.reference = posterior_display(p, i, sys, e.speed_mps);
+    }
+    axes.push_back(std::move(a));
+  }
+  return corner_plot_svg(axes, corner_plot_defaults());
+}
+
+std::string posterior_trace_svg(const optimizer::FitProblem& p, const inference::EventPosterior& r, units::DisplaySystem sys) {
+  std::vector<std::string> labels;
+  std::vector<double> scale, offset;
+  for (std::size_t i = 0; i < r.parameters.size(); ++i) {
+    const std::string u = posterior_unit(p, i, sys);
+    labels.push_back(p.parameters[i].name + (u.empty() ? "" : " (" + u + ")"));
+    const double o = posterior_display(p, i, sys, 0.0);
+    offset.push_back(o);
+    scale.push_back(posterior_display(p, i, sys, 1.0) - o);
+  }
+  return trace_plot_svg(r.part, labels, scale, offset, trace_plot_defaults());
+}
+
+std::string posterior_table(const optimizer::FitProblem& p, const inference::EventPosterior& r, units::DisplaySystem sys,
+                            const std::string& version) {
+  std::string out = "crashfit " + version + " posterior: " + p.base.name + (p.variant.empty() ? "" : ", variant " + p.variant) + "\n";
+  if (!p.description.empty()) out += "evidence: " + p.description + "\n";
+  out += sampler_line(r) + "\n\n";
+  if (!r.parameters.empty()) {
+    out += render(posterior_quantity_table(p, r, sys));
+    if (!r.predictive.empty()) {
+      out += "\nposterior predictive (" + std::to_string(r.predictive.front().draws) +
+             " nearly independent draws simulated to rest):\n" + render(posterior_predictive_table(r, sys));
+    }
+    for (const std::string& line : probability_lines(r)) out += "\n" + line + "\n";
+    out += "\nThe intervals are the posterior's central 95 % and 90 %; the prior's 95 % beside them shows what the evidence "
+           "determined. Each target's σ is its tolerance unless it states sigma; the event model's own error is not in σ.\n";
+  }
   for (const auto& w : r.warnings) out += "warning: " + w + "\n";
   return out;
 }

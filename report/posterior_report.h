@@ -9,6 +9,7 @@
 
 #include "inference/event_posterior.h"
 #include "optimizer/fit_problem.h"
+#include "report/table.h"
 #include "units/units.h"
 
 namespace crashfit::report {
@@ -18,6 +19,21 @@ namespace crashfit::report {
 std::string posterior_unit(const optimizer::FitProblem& p, std::size_t quantity, units::DisplaySystem sys);
 // A value SI -> that unit.
 double posterior_display(const optimizer::FitProblem& p, std::size_t quantity, units::DisplaySystem sys, double si);
+
+// The quantities' table (parameters, then the derived quantities) and the predictive's, in
+// display units: shared by the terminal table and the case report.
+Table posterior_quantity_table(const optimizer::FitProblem& p, const inference::EventPosterior& r, units::DisplaySystem sys);
+Table posterior_predictive_table(const inference::EventPosterior& r, units::DisplaySystem sys);
+// One line per --probability statement: "P(buick.speed > 30 mph) = 0.3430 +- 0.0816 (MCSE)".
+std::vector<std::string> probability_lines(const inference::EventPosterior& r);
+// How the run went, in one sentence (sampler, ensembles, walkers, steps, evaluations, failures).
+std::string sampler_line(const inference::EventPosterior& r);
+
+// The pictures (report/posterior_plots.h) in display units: the corner plot of the parameters,
+// with each parameter's prior 95 % interval and, for a speed parameter, the documented impact
+// speed ([[evidence.impact_speed]]) as its reference line; and the trace of every parameter.
+std::string posterior_corner_svg(const optimizer::FitProblem& p, const inference::EventPosterior& r, units::DisplaySystem sys);
+std::string posterior_trace_svg(const optimizer::FitProblem& p, const inference::EventPosterior& r, units::DisplaySystem sys);
 
 std::string posterior_table(const optimizer::FitProblem& p, const inference::EventPosterior& r, units::DisplaySystem sys,
                             const std::string& version);

@@ -218,7 +218,7 @@ TEST(Cli, FixedObjectScenarioRunsImpactSimulateFitAndReport) {
   const auto jf = nlohmann::json::parse(fit.out);
   EXPECT_NEAR(jf["parameters"]["taurus.speed_mps"].get<double>() / kMph, 40.0, 1.0);
   const auto dir = std::filesystem::temp_directory_path() / "crashfit_cli_small_overlap";
-  const CliRun rep = run({"report", so, "--out", dir.string()});
+  const CliRun rep = run({"report", so, "--out", dir.string(), "--posterior-draws", "400"});
   ASSERT_EQ(rep.code, 0) << rep.err;
   EXPECT_NE(read((dir / "report.html").string()).find("rigid barrier"), std::string::npos);
   const CliRun cor = run({"correct", so});
@@ -233,7 +233,7 @@ TEST(Cli, FixedObjectScenarioRunsImpactSimulateFitAndReport) {
                anchor + "\n[[vehicles.edrs]]\nid = \"acm\"\nposition = [\"0 ft\", \"0 ft\"]\naxes = \"vehicle\"\ndv = [\"-40 mph\", \"9 mph\"]\n");
   const auto with_edr = (std::filesystem::temp_directory_path() / "crashfit_cli_small_overlap_edr.toml").string();
   std::ofstream(with_edr) << text;
-  const CliRun rep2 = run({"report", with_edr, "--out", dir.string()});
+  const CliRun rep2 = run({"report", with_edr, "--out", dir.string(), "--posterior-draws", "0"});
   EXPECT_EQ(rep2.code, 0) << rep2.err;
 }
 
@@ -564,13 +564,17 @@ TEST(Cli, ReportOfAFitThatMissesItsEvidenceExitsOne) {
   std::ofstream(path) << text;
   const auto dir = std::filesystem::temp_directory_path() / "crashfit_cli_report_far";
   std::filesystem::remove_all(dir);
-  const CliRun r = run({"report", path, "--out", dir.string(), "--fit-variant", "laboratory"});
+  const CliRun r = run({"report", path, "--out", dir.string(), "--fit-variant", "laboratory", "--posterior-draws", "400"});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("the fit does not reproduce the evidence"), std::string::npos) << r.err;
   const std::string page = read((dir / "report.html").string());
   EXPECT_NE(page.find("id=\"fit-inconsistent\""), std::string::npos);
   EXPECT_NE(page.find("[fit.variants.laboratory]"), std::string::npos);
   EXPECT_NE(page.find("--fit-variant laboratory"), std::string::npos);  // the command line that reproduces it
+  // The posterior section of the same configuration, with its corner and trace plots.
+  EXPECT_NE(page.find("<section id=\"posterior\">"), std::string::npos);
+  EXPECT_NE(page.find("data-panel=\"4 4\""), std::string::npos);  // the corner plot's fifth marginal
+  EXPECT_NE(page.find("class=\"ensemble-mean\""), std::string::npos);
   EXPECT_EQ(run({"report", path, "--out", dir.string(), "--fit-variant", "gyro"}).code, 2);
   std::filesystem::remove_all(dir);
   std::filesystem::remove(path);
