@@ -482,11 +482,15 @@ TEST(Fit, VariantsAddTheirTargets) {
   const CrossCheckIndependence li = cross_check_independence(make_fit_problem(s, lab));
   EXPECT_FALSE(li.independent);
   EXPECT_EQ(li.targets, std::vector<std::string>{"chevy.domega"});
+  // An EDR's corrected Δv measures the impact too.
+  const CrossCheckIndependence ei = cross_check_independence(make_fit_problem(s, fit_configuration(s, "edr_A")));
+  EXPECT_FALSE(ei.independent);
+  EXPECT_EQ(ei.targets, std::vector<std::string>{"chevy.edr_A"});
   try {
     (void)fit_configuration(s, "lab");
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown fit variant \"lab\": expected one of \"laboratory\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown fit variant \"lab\": expected one of \"edr_A\", \"edr_B\", \"edr_C\", \"edr_D\", \"edr_all\", \"laboratory\""), std::string::npos) << e.what();
     EXPECT_EQ(e.where().line, s.fit->where.line);
   }
 }

@@ -32,7 +32,8 @@ if [ -x /usr/bin/chromium ]; then
     exit 1
   fi
   (cd tests/browser && npm ci --no-audit --no-fund --loglevel=error)
-  build/crashfit report scenarios/iptm-2018-test3.toml --out build/browser-report
+  # A short posterior (the page's Posterior section and its pictures, ~3 s instead of ~30 s).
+  build/crashfit report scenarios/iptm-2018-test3.toml --out build/browser-report --posterior-draws 4000
   node tests/browser/report_test.mjs build/browser-report/report.html
 else
   echo "################################################################################" >&2
@@ -55,7 +56,10 @@ cmake --build build-asan -j"$(nproc)"
 # Fit.Deterministic and Fit.Synthetic*, each subcommand in Cli.*).
 sanitizer_skip='^(TireContinuity\.NoJumpAcrossAnyBranchSurface|Fit\.IptmLaboratoryAcceptance|Fit\.IptmRealCaseAcceptance'
 sanitizer_skip+='|UnitsScan\.EverySubcommandOnUsScenariosPrintsNoSiUnit|Vehicles\.SpecScenarioRunsEverySubcommand'
-sanitizer_skip+='|Cli\.FitWritesTheJsonAndTheReport)$'
+sanitizer_skip+='|Cli\.FitWritesTheJsonAndTheReport'
+# The two conjugate-normal posteriors (3200 draws on the full simulator, 4 s each here): the
+# sampler and the event target run under the sanitizers in EventPosterior's other tests.
+sanitizer_skip+='|EventPosterior\.NormalPriorAndRecordedSpeedGiveTheConjugatePosterior|EventPosterior\.ATargetsSigmaReplacesItsTolerance)$'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E "$sanitizer_skip"
 
