@@ -2,7 +2,7 @@
 # model on the full simulator, sampled by uncertainty/'s ensemble sampler; the EDR's corrected Δv
 # as evidence with the Monte Carlo's spread as its σ. Above optimizer/ and uncertainty/, below report/.
 find_package(TBB REQUIRED)
-add_library(crashfit_inference event_posterior.cpp edr_evidence.cpp)
+add_library(crashfit_inference event_posterior.cpp edr_evidence.cpp event_sbc.cpp)
 target_include_directories(crashfit_inference PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crashfit_inference PUBLIC crashfit_optimizer crashfit_uncertainty)
 target_link_libraries(crashfit_inference PRIVATE TBB::tbb)

@@ -113,6 +113,7 @@ PosteriorDef posterior_defaults() {
   d.predictive_draws = 200;
   d.prior_draws = 4000;
   d.rhat_warn = 1.01;
+  d.mode_jump_fraction = 0.1;
   return d;
 }
 
@@ -255,6 +256,7 @@ uncertainty::SamplerConfig sampler_config(const optimizer::FitProblem& p, const 
   cfg.target_ess = def.target_ess;
   cfg.threads = def.threads;
   cfg.init.kind = uncertainty::InitKind::Prior;
+  cfg.def.mode_jump_fraction = def.mode_jump_fraction;
   for (const auto& q : p.parameters) cfg.names.push_back(q.name);
   return cfg;
 }

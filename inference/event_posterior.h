@@ -44,6 +44,7 @@ struct PosteriorDef {
   std::size_t predictive_draws = 0; // nearly independent draws simulated to rest for the predictive
   std::size_t prior_draws = 0;      // prior draws for the prior's interval of every quantity
   double rhat_warn = 0.0;           // warn when a quantity's R̂ exceeds it
+  double mode_jump_fraction = 0.0;  // share of DE-MCMC mode jumps (uncertainty::SamplerDef)
 };
 // walkers = 0 (2·max(d, 4): Goodman & Weare need W > d, emcee recommends W >= 2d, and a few more
 //   than 2d keep the stretch move from collapsing into a subspace in small d);
@@ -55,7 +56,10 @@ struct PosteriorDef {
 // target_ess = none (the run ends on its draws);
 // predictive_draws = 200 (the predictive's 5-95 % band to about ±2 % in probability);
 // prior_draws = 4000 (the prior's 2.5/97.5 % quantiles to about ±0.5 % in probability);
-// rhat_warn = 1.01 (Vehtari et al. 2021). PosteriorDef{} != posterior_defaults(): the zeros of
+// rhat_warn = 1.01 (Vehtari et al. 2021);
+// mode_jump_fraction = 0.1 (ter Braak 2006's γ = 1 every 10th generation): the posterior of a
+//   reconstruction can have separate modes (the IPTM Chevy's steer either way, docs/validation.md),
+//   between which the stretch move alone does not carry walkers. PosteriorDef{} != posterior_defaults(): the zeros of
 // walkers and warmup_steps are rules, the others are set by the function.
 PosteriorDef posterior_defaults();
 

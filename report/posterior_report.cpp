@@ -127,7 +127,10 @@ std::vector<std::string> probability_lines(const inference::EventPosterior& r) {
 std::string sampler_line(const inference::EventPosterior& r) {
   const uncertainty::PosteriorPart& part = r.part;
   const std::uint64_t stored = part.runs.empty() ? 0 : part.runs.front().stored_steps;
-  return "Affine-invariant ensemble sampler (Goodman & Weare 2010): " + std::to_string(part.ensembles) + " ensembles of " +
+  return "Affine-invariant ensemble sampler (Goodman & Weare 2010" +
+         (part.mode_jump_fraction > 0.0 ? ", with a share " + fixed(part.mode_jump_fraction, 2) + " of DE-MCMC mode jumps, ter Braak 2006"
+                                        : std::string()) +
+         "): " + std::to_string(part.ensembles) + " ensembles of " +
          std::to_string(part.walkers) + " walkers, " + std::to_string(part.warmup_steps) + " warm-up and " +
          std::to_string(stored) + " stored steps, seed " + std::to_string(part.seed) + "; " + std::to_string(r.evaluations) +
          " events simulated, " + std::to_string(r.failed) + " failed (rejected and counted); acceptance " +
@@ -199,6 +202,7 @@ nlohmann::json posterior_json(const optimizer::FitProblem& p, const inference::E
                    {"walkers", part.walkers},
                    {"ensembles", part.ensembles},
                    {"warmup_steps", part.warmup_steps},
+                   {"mode_jump_fraction", part.mode_jump_fraction},
                    {"stored_steps", part.runs.empty() ? 0 : part.runs.front().stored_steps},
                    {"evaluations", r.evaluations},
                    {"failed", r.failed},

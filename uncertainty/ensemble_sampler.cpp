@@ -48,6 +48,7 @@ std::uint64_t sampler_stream_key(std::uint64_t seed, std::uint64_t ensemble, std
 SamplerDef sampler_defaults() {
   SamplerDef d;
   d.stretch_a = 2.0;
+  d.mode_jump_fraction = 0.0;
   d.init_attempts = 1000;
   d.ball_truncation_sd = 3.0;
   d.ess_check_every = 100;
@@ -114,6 +115,9 @@ void validate(const Target& t, const SamplerConfig& c, std::size_t dim, std::uin
   if (!(c.def.stretch_a > 1.0) || !std::isfinite(c.def.stretch_a)) {
     fail("posterior.stretch_a", "the stretch move's a must be > 1, got " + num(c.def.stretch_a));
   }
+  if (!(c.def.mode_jump_fraction >= 0.0 && c.def.mode_jump_fraction <= 1.0)) {
+    fail("posterior.mode_jump_fraction", "the share of mode jumps must lie in [0, 1], got " + num(c.def.mode_jump_fraction));
+  }
   if (c.def.init_attempts < 1) fail("posterior.init_attempts", "expected at least 1 attempt");
   if (c.target_ess && c.def.ess_check_every < 1) fail("posterior.ess_check_every", "expected at least 1 step");
   const Init& in = c.init;
@@ -175,6 +179,7 @@ EnsembleSampler::EnsembleSampler(const Target& target, const SamplerConfig& cfg)
   meta_.warmup_steps = cfg.warmup_steps;
   meta_.thin = cfg.thin;
   meta_.stretch_a = cfg.def.stretch_a;
+  meta_.mode_jump_fraction = cfg.def.mode_jump_fraction;
   meta_.init = cfg.init.kind;
   if (cfg.init.kind == InitKind::Ball) {
     meta_.init_centre = cfg.init.centre;
@@ -305,16 +310,31 @@ void EnsembleSampler::move_half(Ensemble& E, std::size_t k, std::size_t h, bool 
   const std::size_t other = h == 0 ? half : 0;
   const double a = meta_.stretch_a;
   Stream g(sampler_stream_key(meta_.seed, E.d.index, E.d.steps_done, k));
-  const std::size_t j = other + std::min(static_cast<std::size_t>(g.uniform01() * static_cast<double>(half)), half - 1);
+  // The move's choice takes a uniform of its own only when mode jumps are on, so that the
+  // stretch-only sampler keeps its streams.
+  const bool jump = meta_.mode_jump_fraction > 0.0 && g.uniform01() < meta_.mode_jump_fraction && half >= 2;
+  const auto partner = [&] { return other + std::min(static_cast<std::size_t>(g.uniform01() * static_cast<double>(half)), half - 1); };
+  const std::size_t j = partner();
+  // The second partner of a jump: uniform over the other half without j.
+  std::size_t b = j;
+  if (jump) {
+    b = other + std::min(static_cast<std::size_t>(g.uniform01() * static_cast<double>(half - 1)), half - 2);
+    if (b >= j) ++b;
+  }
   const double u = g.uniform01();
-  const double z = ((a - 1.0) * u + 1.0) * ((a - 1.0) * u + 1.0) / a;  // g(z) ∝ 1/√z on [1/a, a]
+  const double z = jump ? 1.0 : ((a - 1.0) * u + 1.0) * ((a - 1.0) * u + 1.0) / a;  // g(z) ∝ 1/√z on [1/a, a]
   const double log_u = std::log(g.uniform01_open_low());
   MoveCounts& c = sampling ? E.sampling[k] : E.warmup[k];
   ++c.proposals;
   double* y = E.proposal.data() + k * dim_;
   double* xk = E.d.state_theta.data() + k * dim_;
   const double* xj = E.d.state_theta.data() + j * dim_;
-  for (std::size_t i = 0; i < dim_; ++i) y[i] = xj[i] + z * (xk[i] - xj[i]);
+  const double* xb = E.d.state_theta.data() + b * dim_;
+  if (jump) {
+    for (std::size_t i = 0; i < dim_; ++i) y[i] = xk[i] + (xj[i] - xb[i]);
+  } else {
+    for (std::size_t i = 0; i < dim_; ++i) y[i] = xj[i] + z * (xk[i] - xj[i]);
+  }
   if (!inside(y, t.lo, t.hi)) {
     ++c.outside;
     return;
@@ -324,7 +344,8 @@ void EnsembleSampler::move_half(Ensemble& E, std::size_t k, std::size_t h, bool 
     ++c.failed;
     return;
   }
-  // Goodman & Weare 2010, eq. (7): the factor z^(d−1) makes the move satisfy detailed balance.
+  // Goodman & Weare 2010, eq. (7): the factor z^(d−1) makes the move satisfy detailed balance
+  // (z = 1 for the symmetric jump).
   const double log_ratio = (static_cast<double>(dim_) - 1.0) * std::log(z) + ev.log_density - E.d.state_log_density[k];
   if (log_u < log_ratio) {
     std::copy_n(y, dim_, xk);

@@ -63,11 +63,23 @@ Target make_target(std::vector<double> lo, std::vector<double> hi, Make make, Lo
 
 struct SamplerDef {
   double stretch_a = 0.0;
+  // The share of moves that are differential-evolution mode jumps instead of stretch moves
+  // (below), each walker choosing by its own uniform.
+  double mode_jump_fraction = 0.0;
   int init_attempts = 0;
   double ball_truncation_sd = 0.0;
   std::uint64_t ess_check_every = 0;
 };
 // stretch_a = 2 (Goodman & Weare 2010, §3, and emcee's default);
+// mode_jump_fraction = 0 (the stretch move alone, as published). A walker cannot leave a mode by a
+// stretch along the line through one partner, so the walkers of a multimodal posterior keep the
+// share of modes they started with. The mode jump of differential-evolution MCMC (ter Braak,
+// "A Markov Chain Monte Carlo version of the genetic algorithm Differential Evolution", Stat.
+// Comput. 16:239-249, 2006, §2.2: γ = 1) proposes Y = X_k + (X_a − X_b) with a ≠ b drawn from the
+// other half: with X_a and X_b in different modes, Y lands in X_a's mode where X_k sits in X_b's.
+// The proposal is symmetric, so it is accepted with min(1, p(Y)/p(X_k)); a mixture of the two
+// kernels with a fixed share keeps the target invariant. A share of 0.1 is ter Braak's "γ = 1
+// every 10th generation";
 // init_attempts = 1000 candidate starts per walker before the run reports InitFailed;
 // ball_truncation_sd = 3 (a ball start's normal is cut at ±3 sd, so a start stays near the point);
 // ess_check_every = 100 stored steps between checks of the target ESS.

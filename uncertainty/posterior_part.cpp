@@ -37,6 +37,7 @@ bool same_identity(const PosteriorPart& a, const PosteriorPart& b, std::string& 
   if (a.warmup_steps != b.warmup_steps) return differ("warm-up lengths");
   if (a.thin != b.thin) return differ("thinnings");
   if (std::memcmp(&a.stretch_a, &b.stretch_a, sizeof(double)) != 0) return differ("stretch moves' a");
+  if (std::memcmp(&a.mode_jump_fraction, &b.mode_jump_fraction, sizeof(double)) != 0) return differ("shares of mode jumps");
   if (a.init != b.init || !same_bits(a.init_centre, b.init_centre) || !same_bits(a.init_radius, b.init_radius)) {
     return differ("starts");
   }
@@ -306,6 +307,7 @@ std::string part_to_json(const PosteriorPart& p) {
                   {"warmup_steps", p.warmup_steps},
                   {"thin", p.thin},
                   {"stretch_a", p.stretch_a},
+                  {"mode_jump_fraction", p.mode_jump_fraction},
                   {"init", {{"kind", init_name(p.init)}, {"centre", p.init_centre}, {"radius", p.init_radius}}},
                   {"status", status_name(p.status)},
                   {"threads", p.threads},
@@ -344,6 +346,8 @@ PosteriorPart part_from_json(std::string_view text, const std::string& file) {
   p.thin = rd.u64(j, "thin", "");
   if (p.thin < 1) rd.fail("thin", "expected at least 1");
   p.stretch_a = rd.number(j, "stretch_a", "");
+  p.mode_jump_fraction = rd.number(j, "mode_jump_fraction", "");
+  if (!(p.mode_jump_fraction >= 0.0 && p.mode_jump_fraction <= 1.0)) rd.fail("mode_jump_fraction", "expected a share in [0, 1]");
   const json& init = rd.at(j, "init", "");
   const std::string kind = rd.str(init, "kind", "init.");
   if (kind == "ball") p.init = InitKind::Ball;

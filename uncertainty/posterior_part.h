@@ -74,6 +74,7 @@ struct PosteriorPart {
   std::uint64_t warmup_steps = 0;  // steps per ensemble before the first stored one
   std::uint64_t thin = 1;          // one step in `thin` is stored
   double stretch_a = 0.0;
+  double mode_jump_fraction = 0.0;  // SamplerDef::mode_jump_fraction
   InitKind init = InitKind::Prior;
   std::vector<double> init_centre;  // Ball
   std::vector<double> init_radius;  // Ball

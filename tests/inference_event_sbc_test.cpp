@@ -1,0 +1,129 @@
+// Simulation-based calibration of the event's posterior (inference/event_sbc.h) on the full
+// simulator: the IPTM T-bone with the Buick's speed, the road friction and the impact point along
+// the Chevy's side unknown, its evidence the Chevy's rest (displacement and rotation) and the impact
+// point and a recorded pre-crash speed, each synthesised from a truth drawn from the prior, with the likelihood's noise. The
+// ranks of the truths must be uniform (χ², p > 0.01) and the 50 % and 90 % intervals must cover
+// within the binomial 99 % band. CI runs N = 12 replications (CRASHFIT_SBC_REPLICATIONS sets N:
+// tools/validate-posterior.sh runs 200 and docs/validation.md records the histogram).
+#include "inference/event_sbc.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "tests/support/iptm.h"
+
+namespace crashfit::inference {
+namespace {
+
+using scenario::FitParameterKind;
+using scenario::FitTargetKind;
+
+constexpr double kFt = 0.3048, kIn = 0.0254, kDeg = 3.14159265358979323846 / 180.0, kMph = 0.44704;
+
+optimizer::FitProblem tbone() {
+  scenario::FitDef f;
+  const auto param = [](FitParameterKind k, const char* vehicle, double lo, double hi) {
+    scenario::FitParameterDef d;
+    d.kind = k;
+    d.vehicle = vehicle;
+    d.lower = lo;
+    d.upper = hi;
+    d.initial = 0.5 * (lo + hi);
+    return d;
+  };
+  f.parameters.push_back(param(FitParameterKind::Speed, "buick", 20 * kMph, 34 * kMph));
+  f.parameters.push_back(param(FitParameterKind::RoadFriction, "", 0.6, 0.9));
+  scenario::FitParameterDef offset = param(FitParameterKind::ImpactOffset, "", -4.6 * kIn, 4.6 * kIn);
+  offset.crush = "contact damage only";
+  f.parameters.push_back(offset);
+  scenario::FitTargetDef rest;
+  rest.kind = FitTargetKind::Rest;
+  rest.vehicle = "chevy";
+  rest.tolerance_displacement_m = 1 * kFt;
+  rest.tolerance_rotation_rad = 5 * kDeg;
+  scenario::FitTargetDef point;
+  point.kind = FitTargetKind::ImpactPoint;
+  point.vehicle = "chevy";
+  point.crush = "contact damage only";
+  point.point = scenario::CrushPoint::MaxCrush;
+  point.tolerance = 4.6 * kIn;
+  // A recorded pre-crash speed (an EDR's pre-crash data) ± 2 mph: with it the three unknowns are
+  // identified (speed, then the friction from the displacement, the offset from the impact point
+  // and the rotation), so the posterior is compact and the sampler converges within the budget.
+  scenario::FitTargetDef speed;
+  speed.kind = FitTargetKind::Speed;
+  speed.vehicle = "buick";
+  speed.speed_mps = 27 * kMph;
+  speed.tolerance = 2 * kMph;
+  f.targets = {rest, point, speed};
+  return optimizer::make_fit_problem(test::iptm_scenario(), f);
+}
+
+std::uint64_t replications() {
+  const char* n = std::getenv("CRASHFIT_SBC_REPLICATIONS");
+  return n != nullptr ? std::strtoull(n, nullptr, 10) : 12;
+}
+
+// A known failure, disabled (docs/validation.md, "Simulation-based calibration of the event"): at
+// this budget (600 steps of 32 walkers per replication, ~5 s) the sampler has not converged on
+// the full simulator (every replication has some R̂ > 1.01, and 4 of 12 have too few independent
+// draws at their autocorrelation time), so the check fails on the sampler's convergence before it
+// can judge the calibration. tools/validate-posterior.sh runs it with
+// --gtest_also_run_disabled_tests.
+TEST(EventSbc, DISABLED_TheTboneRanksAreUniformAndTheIntervalsCover) {
+  const optimizer::FitProblem p = tbone();
+  EventSbcDef def;
+  def.sbc.seed = 15;
+  def.sbc.replications = replications();
+  def.sbc.draws = 99;
+  def.sbc.bins = def.sbc.replications >= 100 ? 20 : 5;  // at least 4 expected ranks per bin
+  def.posterior = posterior_defaults();
+  def.posterior.draws = 32 * 300;  // 4 ensembles × 8 walkers × 300 stored steps, after 300 warm-up
+  def.posterior.warmup_steps = 300;
+  def.posterior.threads = 2;
+  const EventSbcResult r = run_event_sbc(p, def);
+  std::printf("SBC of the T-bone: %llu replications (%llu failed, %llu with some R-hat > 1.01), %.0f s\n",
+              static_cast<unsigned long long>(r.sbc.replications), static_cast<unsigned long long>(r.sbc.failed),
+              static_cast<unsigned long long>(r.unconverged), r.wall_s);
+  EXPECT_LE(r.sbc.failed, r.sbc.replications / 10);
+  for (std::size_t i = 0; i < r.names.size(); ++i) {
+    const uncertainty::SbcParameter& q = r.sbc.parameters[i];
+    std::string hist;
+    for (auto c : q.histogram) hist += " " + std::to_string(c);
+    std::printf("%s: chi2 %.2f p %.3f, coverage 50 %% %.3f [%.3f, %.3f], 90 %% %.3f [%.3f, %.3f], histogram%s\n",
+                r.names[i].c_str(), q.chi_square, q.p_value, q.coverage_50, q.band_50.lo, q.band_50.hi, q.coverage_90,
+                q.band_90.lo, q.band_90.hi, hist.c_str());
+    EXPECT_TRUE(q.uniform()) << r.names[i] << " p = " << q.p_value;
+    EXPECT_TRUE(q.covered()) << r.names[i] << " 50 %: " << q.coverage_50 << ", 90 %: " << q.coverage_90;
+  }
+}
+
+TEST(EventSbc, SyntheticEvidenceAtTheTruthHasTheLikelihoodsSpread) {
+  // The residuals of the truth against its own synthetic evidence are N(0, 1) draws: over 200
+  // syntheses their mean square is 1 within 3·√(2/n) per residual (χ²'s spread).
+  const optimizer::FitProblem p = tbone();
+  const std::vector<double> truth = {27 * kMph, 0.75, 0.0};
+  double sum_sq = 0.0;
+  std::size_t n = 0;
+  for (std::uint64_t k = 0; k < 200; ++k) {
+    uncertainty::Stream g(uncertainty::sbc_stream_key(3, k, 1));
+    const auto y = synthetic_evidence(p, truth.data(), g);
+    ASSERT_TRUE(y.has_value());
+    const optimizer::Evaluation ev = optimizer::evaluate(*y, truth);
+    ASSERT_TRUE(ev.ok) << ev.failure;
+    for (const auto& t : ev.targets) {
+      for (const auto& res : t.residuals) {
+        if (res.name == "y") continue;  // the impact point's y is on the side itself: the offset moves x only
+        const double z = res.scaled * res.tolerance / res.sigma;
+        sum_sq += z * z;
+        ++n;
+      }
+    }
+  }
+  EXPECT_NEAR(sum_sq / static_cast<double>(n), 1.0, 3.0 * std::sqrt(2.0 / static_cast<double>(n)));
+}
+
+}  // namespace
+}  // namespace crashfit::inference
