@@ -1,5 +1,5 @@
 // crashfit posterior SCENARIO [--variant NAME] [--draws N] [--walkers W] [--ensembles K] [--threads T]
-//                             [--warmup STEPS] [--target-ess E] [--probability "buick.speed > 30 mph"]... [--json] [--out DIR]
+//                             [--warmup STEPS] [--mode-jumps SHARE] [--target-ess E] [--probability "buick.speed > 30 mph"]... [--json] [--out DIR]
 //                             [--shard K/N] [--merge PART...]
 #include <fstream>
 #include <memory>
@@ -29,6 +29,7 @@ struct PosteriorOptions {
   std::uint64_t ensembles = 0;
   unsigned threads = 0;
   double target_ess = 0.0;
+  double mode_jumps = -1.0;  // -1: inference::posterior_defaults()
   std::vector<std::string> probabilities;
   std::string shard;
   std::vector<std::string> merge;
@@ -65,6 +66,7 @@ int run_posterior(const PosteriorOptions& o, std::ostream& out, std::ostream& er
   if (o.warmup > 0) pd.warmup_steps = o.warmup;
   if (o.ensembles > 0) pd.ensembles = o.ensembles;
   if (o.target_ess > 0.0) pd.target_ess = o.target_ess;
+  if (o.mode_jumps >= 0.0) pd.mode_jump_fraction = o.mode_jumps;
   pd.threads = o.threads;
   std::vector<inference::Statement> statements;
   for (const std::string& text : o.probabilities) statements.push_back(inference::parse_statement(text, problem));
@@ -156,6 +158,9 @@ Command add_posterior_command(CLI::App& parent) {
       ->check(CLI::Range(1u, 4096u));
   cmd->add_option("--target-ess", o->target_ess, "End when every parameter's bulk and tail ESS reach this (at most --draws)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--mode-jumps", o->mode_jumps,
+                  "Share of DE-MCMC mode jumps among the moves (ter Braak 2006; default 0.1, 0: the stretch move alone)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--probability", o->probabilities,
                   "The posterior probability of a statement about a parameter or derived quantity, e.g. \"buick.speed > 30 "
                   "mph\" (repeatable)");

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Issue 15's IPTM check: the posterior of the Buick's speed under configurations (a) the real-case
+# Issue 15's checks 2 and 3. First the simulation-based calibration of the event's posterior
+# (tests/inference_event_sbc_test.cpp, the T-bone with unknown speed, friction and impact point),
+# with SBC_N replications (default 200; a known failure at CI's budget, docs/validation.md). Then the IPTM check: the posterior of the Buick's speed under configurations (a) the real-case
 # evidence, (b) (a) plus each EDR's corrected Δv, one at a time and all four, (c) (a) plus the rate
 # gyro, each with the default sampler settings (crashfit posterior, 40000 draws). Writes one JSON
 # per configuration into OUT (default build/validation-posterior) and prints the table that
@@ -9,6 +11,12 @@ bin=${1:-build/crashfit}
 out=${2:-build/validation-posterior}
 scenario=scenarios/iptm-2018-test3.toml
 mkdir -p "$out"
+sbc_test=$(dirname "$bin")/tests/inference_event_sbc_test
+if [[ -x $sbc_test && ${SBC_N:-200} != 0 ]]; then
+  CRASHFIT_SBC_REPLICATIONS=${SBC_N:-200} "$sbc_test" --gtest_also_run_disabled_tests --gtest_filter='EventSbc.*' \
+    > "$out/sbc.txt" 2>&1 || true
+  grep -E '^(SBC of|buick|road|impact)' "$out/sbc.txt" || true
+fi
 for v in "" edr_A edr_B edr_C edr_D edr_all laboratory; do
   name=${v:-real_case}
   args=("$bin" posterior "$scenario" --json --probability "buick.speed > 30 mph")
