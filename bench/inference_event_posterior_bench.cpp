@@ -1,0 +1,67 @@
+// One evaluation of the event's log posterior (inference/event_posterior.h) on the IPTM 2018 test
+// 3 with the bundled [fit] at its initial values, beside baselines measured in the same run, so
+// that results are compared as ratios:
+// - the baseline: the event simulated from the scenario as written (sim::simulate_event: impulse
+//   and both trajectories to rest), the part of an evaluation that is physics;
+// - one log-posterior evaluation: the parameters applied to a copy of the scenario, the event
+//   simulated, every target's residual (what the sampler calls ~10^5 times);
+// - the derived quantities of one draw (the impulse stage only), which the summary computes for
+//   every stored draw.
+// The ratio of the second to the first is the pipeline's overhead over the physics.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <string>
+
+#include "inference/event_posterior.h"
+#include "optimizer/fit.h"
+#include "vehicle/crush_profile.h"
+
+namespace {
+
+using namespace crashfit;
+
+scenario::Scenario iptm() {
+  const auto root = std::filesystem::path(CRASHFIT_SOURCE_DIR);
+  scenario::Scenario s = scenario::load_scenario_file(root / "scenarios" / "iptm-2018-test3.toml");
+  vehicle::resolve_impulse_centroids(s);
+  return s;
+}
+
+void BM_Baseline_SimulateEvent(benchmark::State& state) {
+  const scenario::Scenario s = iptm();
+  for (auto _ : state) {
+    sim::EventResult e = sim::simulate_event(s);
+    benchmark::DoNotOptimize(e);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_Baseline_SimulateEvent)->Unit(benchmark::kMicrosecond);
+
+void BM_LogPosterior(benchmark::State& state) {
+  const scenario::Scenario s = iptm();
+  const optimizer::FitProblem p = optimizer::make_fit_problem(s, optimizer::fit_configuration(s, ""));
+  const std::vector<double> x = optimizer::initial_values(p);
+  for (auto _ : state) {
+    uncertainty::Evaluation ev = inference::log_posterior(p, x.data());
+    benchmark::DoNotOptimize(ev);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_LogPosterior)->Unit(benchmark::kMicrosecond);
+
+void BM_DerivedValues(benchmark::State& state) {
+  const scenario::Scenario s = iptm();
+  const optimizer::FitProblem p = optimizer::make_fit_problem(s, optimizer::fit_configuration(s, ""));
+  const std::vector<double> x = optimizer::initial_values(p);
+  std::vector<double> out(inference::derived_names(p).size());
+  for (auto _ : state) {
+    const bool ok = inference::derived_values(p, x.data(), out.data());
+    benchmark::DoNotOptimize(ok);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_DerivedValues)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
