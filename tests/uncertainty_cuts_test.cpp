@@ -15,6 +15,7 @@
 #include <string>
 
 #include "sim/event.h"
+#include "tests/support/fixed_object.h"
 #include "vehicle/crush_profile.h"
 #include "vehicle/inertia.h"
 
@@ -151,6 +152,50 @@ TEST(Cuts, BoundsContainTheTruthOfASyntheticCase) {
   // deg/s around the true 20).
   EXPECT_LT(c.dv1_mag_mps.hi - c.dv1_mag_mps.lo, 3.0 * kMph);
   EXPECT_LT(c.domega2_abs_radps.hi - c.domega2_abs_radps.lo, 50.0 * kDeg);
+}
+
+// An impact with a fixed object: the test car (tests/support/fixed_object.h, wheels locked) hits a
+// rigid pole off-centre at 40 mph. Its simulated rest is the evidence; the cuts sample |Δv1| and
+// its direction with Δω1 from eq. (67) about the impulse centroid the impact stage takes (the
+// overlap's area centroid), simulate the car alone (the object does not move: eq. 102 with
+// m2 → ∞) and must keep the impact's own Δv and Δω within their bounds.
+TEST(Cuts, FixedObjectBoundsContainTheImpactsDv) {
+  const std::string pole = "name = \"pole\"\nkind = \"pole\"\ncenter = [\"2.05 m\", \"0.6 m\"]\ndiameter = \"0.3 m\"\n";
+  const std::string motion = "position = [\"0 m\", \"0 m\"]\nheading = \"0 deg\"\nspeed = \"40 mph\"\nyaw_rate = \"0 deg/s\"\n";
+  std::string text = test::object_scenario_text("model = \"full\"\nfriction = 0.6\n", motion, pole);
+  for (int k = 0; k < 4; ++k) text = replace(text, "= \"free\"", "= \"locked\"");
+  const scenario::Scenario truth = parse(text);
+  const sim::EventResult e = sim::simulate_event(truth);
+  ASSERT_EQ(e.impact.result.status, sim::ImpactStatus::Ok);
+  ASSERT_EQ(e.vehicles.size(), 1u);
+  ASSERT_EQ(e.vehicles[0].trajectory.status, sim::TrajectoryStatus::AtRest);
+  const sim::BodyImpact& b = e.impact.result.body_1;
+  const double dv_true = b.dv_B_mps.norm(), w_true = b.dyaw_rate_radps;
+  const double dir_true = std::atan2(b.dv_B_mps.y(), b.dv_B_mps.x());
+  const sim::TrajectoryResult& tr = e.vehicles[0].trajectory;
+  text += "\n[[evidence.rest]]\nvehicle = \"car\"\ncg_displacement = \"" + fmt(tr.cg_displacement_m) + " m\"\nrotation = \"" +
+          fmt(tr.total_rotation_rad) + " rad\"\nsource = \"synthetic\"\n\n[uncertainty.cuts]\nsamples = 100\ndv1 = [\"" +
+          fmt((dv_true - 3 * kMph)) + " m/s\", \"" + fmt(dv_true + 3 * kMph) + " m/s\"]\ndv1_direction = [\"" +
+          fmt(dir_true - 15 * kDeg) + " rad\", \"" + fmt(dir_true + 15 * kDeg) + " rad\"]\n"
+          "tolerance_displacement = \"1 ft\"\ntolerance_rotation = \"10 deg\"\n";
+  const scenario::Scenario s = parse(text);
+  const CutsPlan plan = make_cuts_plan(s);
+  // Eq. (67) about the plan's centroid reproduces the impulse model's Δω: the same point.
+  const double w67 = (plan.r_1P_m.x() * b.dv_B_mps.y() - plan.r_1P_m.y() * b.dv_B_mps.x()) / plan.k1_sq_m2;
+  EXPECT_NEAR(w67, w_true, 1e-9 * std::abs(w_true));  // measured 4.4e-16 relative
+  const CutsResult r = run_cuts(s, config(2000, 2));
+  EXPECT_FALSE(r.domega2_simulated);
+  ASSERT_TRUE(r.cut);
+  EXPECT_GT(r.accepted, 10u);  // measured: 209 of 2000
+  EXPECT_EQ(r.failed(), 0u);
+  // Measured: |Δv1| in [39.25, 44.73] mph around the impact's 42.23 mph, |Δω1| in [82.0, 172.6]
+  // deg/s around its 115.3 deg/s.
+  EXPECT_LE(r.cut->dv1_mag_mps.lo, dv_true);
+  EXPECT_GE(r.cut->dv1_mag_mps.hi, dv_true);
+  EXPECT_LE(r.cut->domega1_abs_radps.lo, std::abs(w_true));
+  EXPECT_GE(r.cut->domega1_abs_radps.hi, std::abs(w_true));
+  // A Δω2 range for an object that does not move is refused.
+  EXPECT_THROW(make_cuts_plan(parse(text + "domega2 = [\"-10 deg/s\", \"10 deg/s\"]\n")), InputError);
 }
 
 TEST(Cuts, BitIdenticalForOneAndTwoThreads) {

@@ -1,5 +1,6 @@
 #include "uncertainty/cuts.h"
 
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -113,11 +114,12 @@ CutsPlan make_cuts_plan(const scenario::Scenario& s) {
                      "dv1_direction and the rest tolerances (docs/scenario-format.md)");
   }
   const scenario::CutsScenarioDef& c = *s.uncertainty->cuts;
-  if (imp.object) {
-    throw InputError({s.file, imp.where.line, "impact.object"},
-                     "the selection cuts sample the two vehicles' post-impact states through the momentum exchange "
-                     "(eq. 67), and this impact is with the fixed object " + imp.object->name +
-                         ": use `crashfit fit` for the impact speed");
+  // With a fixed object ([impact.object]) only vehicle 1 moves after the impact: the object has
+  // infinite mass (its Δv, eq. 102 with m2 → ∞, is zero), and there is no second rest to match.
+  const bool object = imp.object.has_value();
+  if (object && c.domega2_radps) {
+    throw InputError(cuts_key(s, c, "domega2"), "domega2 is not read: the impact is with the fixed object " +
+                                                    imp.object->name + ", which does not move (leave domega2 out)");
   }
   if (!imp.motion_1) {
     throw InputError({s.file, imp.where.line, "impact.motion_1"},
@@ -133,11 +135,14 @@ CutsPlan make_cuts_plan(const scenario::Scenario& s) {
   p.vehicle_1 = imp.vehicle_1;
   p.vehicle_2 = imp.vehicle_2;
   p.ranges = c;
-  const scenario::VehicleDef* v[2] = {scenario::find_vehicle(s, imp.vehicle_1), scenario::find_vehicle(s, imp.vehicle_2)};
+  const scenario::VehicleDef* v[2] = {scenario::find_vehicle(s, imp.vehicle_1),
+                                      object ? nullptr : scenario::find_vehicle(s, imp.vehicle_2)};
   p.m1_kg = v[0]->mass_kg;
-  p.m2_kg = v[1]->mass_kg;
+  p.m2_kg = object ? std::numeric_limits<double>::infinity() : v[1]->mass_kg;
   p.k1_sq_m2 = vehicle::yaw_inertia(*v[0]).value_kgm2 / p.m1_kg;  // I = m·k², eq. (61)
-  p.r_1P_m = imp.r_1P_m;
+  // The impulse centroid as the impact uses it: with an object, centroid_1 or the area centroid of
+  // the outline's overlap with the object (sim/impact_stage.h).
+  p.r_1P_m = object ? sim::run_impact_stage(s, sim::impact_stage_defaults()).r_1P_m : imp.r_1P_m;
 
   const scenario::RestEvidence* rest_1 = rest_of(s, imp.vehicle_1);
   if (!rest_1) {
@@ -146,7 +151,7 @@ CutsPlan make_cuts_plan(const scenario::Scenario& s) {
                      "but there is no [[evidence.rest]] for impact.vehicle_1 = \"" + imp.vehicle_1 + "\"");
   }
   p.targets.push_back(target_of(s, c, 0, *rest_1));
-  const scenario::RestEvidence* rest_2 = rest_of(s, imp.vehicle_2);
+  const scenario::RestEvidence* rest_2 = object ? nullptr : rest_of(s, imp.vehicle_2);
   if (rest_2 && !c.domega2_radps) {
     throw InputError(cuts_key(s, c, "domega2"),
                      "missing key: \"" + imp.vehicle_2 + "\" has a documented rest (line " +
