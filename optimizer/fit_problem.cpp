@@ -11,6 +11,7 @@
 #include "geom/polygon.h"
 #include "edr/scenario_correction.h"
 #include "vehicle/crush_profile.h"
+#include "vehicle/inertia.h"
 
 namespace crashfit::optimizer {
 
@@ -44,6 +45,7 @@ const char* kind_name(FitParameterKind k) {
     case FitParameterKind::RoadFriction: return "road_friction";
     case FitParameterKind::Brake: return "brake";
     case FitParameterKind::Steer: return "steer";
+    case FitParameterKind::YawInertia: return "yaw_inertia";
   }
   return "?";
 }
@@ -55,13 +57,14 @@ Dimension kind_dimension(FitParameterKind k) {
     case FitParameterKind::ContactAngle:
     case FitParameterKind::Steer: return Dimension::Angle;
     case FitParameterKind::ImpactOffset: return Dimension::Length;
+    case FitParameterKind::YawInertia: return Dimension::YawInertia;
     default: return Dimension::Dimensionless;
   }
 }
 
 bool needs_vehicle(FitParameterKind k) {
   return k == FitParameterKind::Speed || k == FitParameterKind::Heading || k == FitParameterKind::Brake ||
-         k == FitParameterKind::Steer;
+         k == FitParameterKind::Steer || k == FitParameterKind::YawInertia;
 }
 
 const scenario::CrushProfileEvidence* find_crush(const scenario::Scenario& s, const std::string& vehicle,
@@ -237,6 +240,23 @@ FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitDef&
         q.name += "." + (d.wheel == scenario::kFitFrontWheels ? std::string("front")
                                                                : std::string(scenario::kWheelNames[static_cast<std::size_t>(d.wheel)])) +
                   "." + kind;
+        break;
+      }
+      case FitParameterKind::YawInertia: {
+        if (!(d.lower > 0.0)) throw InputError(at(b, d.where, "bounds"), "a yaw inertia is > 0");
+        q.name += ".yaw_inertia";
+        // An estimated inertia (yaw_inertia = "estimate") without a prior in the file takes the
+        // estimate's measured accuracy as its prior: normal about the estimate with its standard
+        // deviation of 7.86 % (NHTSA's measurements, vehicle/inertia.h), as the Monte Carlo does.
+        const auto& v = b.vehicles[static_cast<std::size_t>(q.vehicle_index)];
+        if (!v.yaw_inertia_kgm2 && d.prior.kind == scenario::FitPriorKind::Uniform && d.prior.source.empty()) {
+          const double est = vehicle::yaw_inertia(v).value_kgm2;
+          q.def.prior.kind = scenario::FitPriorKind::Normal;
+          q.def.prior.mean = est;
+          q.def.prior.sd = vehicle::kMacInnisRelativeSd * est;
+          q.def.prior.source = "the yaw-inertia estimate (MacInnis et al., SAE 970951) with its measured spread, 7.86 % "
+                               "(NHTSA's measurements, docs/validation.md)";
+        }
         break;
       }
       case FitParameterKind::ImpactOffset: {
@@ -420,6 +440,7 @@ scenario::Scenario apply_parameters(const FitProblem& p, const std::vector<doubl
       case FitParameterKind::Restitution: imp.restitution = v; break;
       case FitParameterKind::Friction: imp.friction_cap = v; break;
       case FitParameterKind::RoadFriction: s.road->friction = v; break;
+      case FitParameterKind::YawInertia: s.vehicles[static_cast<std::size_t>(q.vehicle_index)].yaw_inertia_kgm2 = v; break;
       case FitParameterKind::Brake:
       case FitParameterKind::Steer: {
         auto& wheels = *s.vehicles[static_cast<std::size_t>(q.vehicle_index)].wheels;

@@ -31,6 +31,7 @@ enum class FitParameterKind {
   RoadFriction,  // road.friction (outside every zone), dimensionless
   Brake,         // vehicles[vehicle].wheels[wheel]: mode braked with this fraction of μ·Fz
   Steer,         // vehicles[vehicle].wheels[wheel].steer, rad
+  YawInertia,    // vehicles[vehicle].yaw_inertia, kg·m² (eq. 61's I; the impulse model and eq. 67)
 };
 
 // The prior of a free parameter for `crashfit posterior` (inference/event_posterior.h). Every

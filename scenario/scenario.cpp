@@ -1963,7 +1963,8 @@ FitParameterDef read_fit_parameter(const Table& t, const Scenario& s) {
       {"friction", FitParameterKind::Friction, Dimension::Dimensionless, "0.6"},
       {"road_friction", FitParameterKind::RoadFriction, Dimension::Dimensionless, "0.75"},
       {"brake", FitParameterKind::Brake, Dimension::Dimensionless, "0.5"},
-      {"steer", FitParameterKind::Steer, Dimension::Angle, "\"0 deg\""}};
+      {"steer", FitParameterKind::Steer, Dimension::Angle, "\"0 deg\""},
+      {"yaw_inertia", FitParameterKind::YawInertia, Dimension::YawInertia, "\"2500 kg*m^2\""}};
   std::vector<std::string> names;
   for (const Kind& k : kinds) names.emplace_back(k.name);
   const std::string name = req_choice(t, "parameter", names);

@@ -11,6 +11,7 @@
 #include "optimizer/fit.h"
 #include "tests/support/iptm.h"
 #include "vehicle/crush_profile.h"
+#include "vehicle/inertia.h"
 
 namespace crashfit::inference {
 namespace {
@@ -180,6 +181,40 @@ TEST(EventPosterior, PriorsHaveTheirLogDensity) {
   EXPECT_NEAR(la - lb, std::log(fa / fb) + like, 1e-9);
   const double outside = 4.0;
   EXPECT_EQ(log_posterior(p, &outside).log_density, -std::numeric_limits<double>::infinity());
+}
+
+}  // namespace
+}  // namespace crashfit::inference
+
+namespace crashfit::inference {
+namespace {
+
+// An estimated yaw inertia as a free parameter takes the estimate's measured accuracy as its
+// prior (normal, sd 7.86 % of the estimate: vehicle/inertia.h). With evidence that does not
+// involve it (a recorded speed only), its posterior is that prior: mean and sd within 4 MCSE and
+// 15 %.
+TEST(EventPosterior, AnEstimatedYawInertiaHasTheMeasuredSpreadAsItsPrior) {
+  scenario::Scenario s = test::iptm_scenario();
+  scenario::VehicleDef& chevy = s.vehicles[0].id == "chevy" ? s.vehicles[0] : s.vehicles[1];
+  chevy.yaw_inertia_kgm2.reset();  // yaw_inertia = "estimate"
+  const double est = vehicle::yaw_inertia(chevy).value_kgm2;
+  scenario::FitParameterDef inertia;
+  inertia.kind = FitParameterKind::YawInertia;
+  inertia.vehicle = "chevy";
+  inertia.initial = est;
+  inertia.lower = 0.7 * est;  // ±3.8 sd: the truncation moves the mean and sd by < 1e-3
+  inertia.upper = 1.3 * est;
+  scenario::FitDef f;
+  f.parameters = {speed_parameter(5.0, 20.0), inertia};
+  f.targets = {recorded_speed(12.5, 1.0)};
+  const optimizer::FitProblem p = optimizer::make_fit_problem(s, f);
+  ASSERT_EQ(p.parameters[1].def.prior.kind, scenario::FitPriorKind::Normal);
+  EXPECT_NEAR(p.parameters[1].def.prior.sd / est, 0.0786, 1e-12);
+  const EventPosterior r = run(p, 3200, 100, 2);
+  const uncertainty::Summary& q = r.parameters[1].summary;
+  EXPECT_NEAR(q.mean, est, 4.0 * q.mcse_mean);
+  EXPECT_NEAR(q.sd / (0.0786 * est), 1.0, 0.15);  // measured 1.039
+  EXPECT_EQ(r.parameters[1].prior, "normal");
 }
 
 }  // namespace
