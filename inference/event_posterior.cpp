@@ -117,6 +117,8 @@ PosteriorDef posterior_defaults() {
   return d;
 }
 
+bool is_constant(const uncertainty::Summary& s) { return !(s.sd > 1e-9 * std::max(1.0, std::abs(s.mean))); }
+
 std::vector<DerivedName> derived_names(const optimizer::FitProblem& p) {
   std::vector<DerivedName> out;
   const scenario::ImpactDef& imp = *p.base.impact;
@@ -400,7 +402,7 @@ EventPosterior summarise_event_posterior(const optimizer::FitProblem& p, const P
   std::string unconverged;
   for (const auto* list : {&r.parameters, &r.derived}) {
     for (const QuantityResult& q : *list) {
-      if (q.ok && q.summary.sd > 0.0 && !(q.summary.rhat <= def.rhat_warn)) {
+      if (q.ok && !is_constant(q.summary) && !(q.summary.rhat <= def.rhat_warn)) {
         unconverged += (unconverged.empty() ? "" : ", ") + q.name + " " + units::format_number(q.summary.rhat, 3);
       }
     }

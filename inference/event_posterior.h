@@ -114,6 +114,10 @@ struct EventPosterior {
   std::vector<std::string> warnings;  // R̂ above rhat_warn, a target ESS not reached, ...
 };
 
+// Whether a quantity's draws are constant up to rounding (sd ≤ 1e-9·max(1, |mean|) in SI: the
+// speed of a vehicle at rest, a PDOF the parameters do not move): it has no R̂ and no ESS.
+bool is_constant(const uncertainty::Summary& s);
+
 // The names and dimensions of the derived quantities of a problem, in the order of
 // EventPosterior::derived: per vehicle of the impact "<id>.impact_speed_mps", "<id>.dv_cg_x_mps",
 // "<id>.dv_cg_y_mps", "<id>.dv_cg_mps", "<id>.pdof_rad", "<id>.domega_radps", then

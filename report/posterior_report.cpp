@@ -14,6 +14,7 @@ using units::Dimension;
 int decimals_for(const std::string& unit) {
   if (unit.empty()) return 3;
   if (unit == "deg" || unit == "deg/s" || unit == "mph" || unit == "km/h" || unit == "in" || unit == "cm") return 1;
+  if (unit == "ft*lbf" || unit == "J" || unit == "kJ") return 0;
   return 2;
 }
 
@@ -88,7 +89,7 @@ Table posterior_quantity_table(const optimizer::FitProblem& p, const inference::
       const uncertainty::Summary& s = q.summary;
       row.insert(row.end(), {v(s.quantiles[2]), "[" + v(s.quantiles[0]) + ", " + v(s.quantiles[4]) + "]",
                              "[" + v(s.quantiles[1]) + ", " + v(s.quantiles[3]) + "]", v(s.mean)});
-      const bool constant = !(s.sd > 0.0);  // e.g. the speed of a vehicle at rest: no R̂, no ESS
+      const bool constant = inference::is_constant(s);  // e.g. the speed of a vehicle at rest: no R̂, no ESS
       row.insert(row.end(), {constant ? "-" : fixed(s.rhat, 3), constant ? "-" : fixed(s.ess_bulk, 0),
                              constant ? "-" : fixed(s.ess_tail, 0)});
     } else {

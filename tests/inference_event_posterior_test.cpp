@@ -93,6 +93,8 @@ TEST(EventPosterior, NormalPriorAndRecordedSpeedGiveTheConjugatePosterior) {
   EXPECT_EQ(r.derived[6].name, "buick.impact_speed_mps");
   EXPECT_NEAR(r.derived[6].summary.mean, r.parameters[0].summary.mean, 1e-9);
   EXPECT_EQ(r.derived[0].summary.sd, 0.0);
+  EXPECT_TRUE(is_constant(r.derived[0].summary));  // no R̂ and no ESS for it
+  EXPECT_FALSE(is_constant(r.parameters[0].summary));
   // The predictive of the recorded speed is the posterior of the speed: documented 12.5 m/s.
   ASSERT_EQ(r.predictive.size(), 1u);
   EXPECT_EQ(r.predictive[0].documented, 12.5);

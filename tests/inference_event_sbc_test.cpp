@@ -67,10 +67,10 @@ std::uint64_t replications() {
 }
 
 // A known failure, disabled (docs/validation.md, "Simulation-based calibration of the event"): at
-// this budget (600 steps of 32 walkers per replication, ~5 s) the sampler has not converged on
-// the full simulator (every replication has some R̂ > 1.01, and 4 of 12 have too few independent
-// draws at their autocorrelation time), so the check fails on the sampler's convergence before it
-// can judge the calibration. tools/validate-posterior.sh runs it with
+// this budget (900 steps of 32 walkers per replication, ~7 s) the sampler has not converged on
+// the full simulator in every replication (13 of 40 have too few independent draws at their
+// autocorrelation time), so the check fails on the sampler's convergence before it can judge the
+// calibration; the ranks it records pass. tools/validate-posterior.sh runs it with
 // --gtest_also_run_disabled_tests.
 TEST(EventSbc, DISABLED_TheTboneRanksAreUniformAndTheIntervalsCover) {
   const optimizer::FitProblem p = tbone();
@@ -80,8 +80,11 @@ TEST(EventSbc, DISABLED_TheTboneRanksAreUniformAndTheIntervalsCover) {
   def.sbc.draws = 99;
   def.sbc.bins = def.sbc.replications >= 100 ? 20 : 5;  // at least 4 expected ranks per bin
   def.posterior = posterior_defaults();
-  def.posterior.draws = 32 * 300;  // 4 ensembles × 8 walkers × 300 stored steps, after 300 warm-up
-  def.posterior.warmup_steps = 300;
+  // 4 ensembles × 8 walkers, 600 warm-up and 300 stored steps: a long run of this posterior
+  // (1000 + 2000 steps) measured τ ≈ 36 steps and R̂ 1.01, so the warm-up is ~17τ from starts
+  // dispersed over the prior, and 99 draws at spacing τ fit in the stored steps.
+  def.posterior.draws = 32 * 300;
+  def.posterior.warmup_steps = 600;
   def.posterior.threads = 2;
   const EventSbcResult r = run_event_sbc(p, def);
   std::printf("SBC of the T-bone: %llu replications (%llu failed, %llu with some R-hat > 1.01), %.0f s\n",
