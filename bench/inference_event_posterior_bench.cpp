@@ -1,8 +1,9 @@
 // One evaluation of the event's log posterior (inference/event_posterior.h) on the IPTM 2018 test
 // 3 with the bundled [fit] at its initial values, beside baselines measured in the same run, so
 // that results are compared as ratios:
-// - the baseline: the event simulated from the scenario as written (sim::simulate_event: impulse
-//   and both trajectories to rest), the part of an evaluation that is physics;
+// - the baseline: the same event simulated from its scenario, the parameters applied once before
+//   (sim::simulate_event: impulse and both trajectories to rest), the part of an evaluation that
+//   is physics;
 // - one log-posterior evaluation: the parameters applied to a copy of the scenario, the event
 //   simulated, every target's residual (what the sampler calls ~10^5 times);
 // - the derived quantities of one draw (the impulse stage only), which the summary computes for
@@ -29,7 +30,9 @@ scenario::Scenario iptm() {
 }
 
 void BM_Baseline_SimulateEvent(benchmark::State& state) {
-  const scenario::Scenario s = iptm();
+  const scenario::Scenario s0 = iptm();
+  const optimizer::FitProblem p = optimizer::make_fit_problem(s0, optimizer::fit_configuration(s0, ""));
+  const scenario::Scenario s = optimizer::apply_parameters(p, optimizer::initial_values(p));  // the same event
   for (auto _ : state) {
     sim::EventResult e = sim::simulate_event(s);
     benchmark::DoNotOptimize(e);
