@@ -11,26 +11,18 @@
 // The ratio of the second to the first is the pipeline's overhead over the physics.
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
 #include <string>
 
 #include "inference/event_posterior.h"
 #include "optimizer/fit.h"
-#include "vehicle/crush_profile.h"
+#include "tests/support/iptm.h"
 
 namespace {
 
 using namespace crashfit;
 
-scenario::Scenario iptm() {
-  const auto root = std::filesystem::path(CRASHFIT_SOURCE_DIR);
-  scenario::Scenario s = scenario::load_scenario_file(root / "scenarios" / "iptm-2018-test3.toml");
-  vehicle::resolve_impulse_centroids(s);
-  return s;
-}
-
 void BM_Baseline_SimulateEvent(benchmark::State& state) {
-  const scenario::Scenario s0 = iptm();
+  const scenario::Scenario s0 = test::iptm_scenario();
   const optimizer::FitProblem p = optimizer::make_fit_problem(s0, optimizer::fit_configuration(s0, ""));
   const scenario::Scenario s = optimizer::apply_parameters(p, optimizer::initial_values(p));  // the same event
   for (auto _ : state) {
@@ -42,7 +34,7 @@ void BM_Baseline_SimulateEvent(benchmark::State& state) {
 BENCHMARK(BM_Baseline_SimulateEvent)->Unit(benchmark::kMicrosecond);
 
 void BM_LogPosterior(benchmark::State& state) {
-  const scenario::Scenario s = iptm();
+  const scenario::Scenario s = test::iptm_scenario();
   const optimizer::FitProblem p = optimizer::make_fit_problem(s, optimizer::fit_configuration(s, ""));
   const std::vector<double> x = optimizer::initial_values(p);
   for (auto _ : state) {
@@ -54,7 +46,7 @@ void BM_LogPosterior(benchmark::State& state) {
 BENCHMARK(BM_LogPosterior)->Unit(benchmark::kMicrosecond);
 
 void BM_DerivedValues(benchmark::State& state) {
-  const scenario::Scenario s = iptm();
+  const scenario::Scenario s = test::iptm_scenario();
   const optimizer::FitProblem p = optimizer::make_fit_problem(s, optimizer::fit_configuration(s, ""));
   const std::vector<double> x = optimizer::initial_values(p);
   std::vector<double> out(inference::derived_names(p).size());

@@ -6,25 +6,17 @@
 //   cores), reported as samples per second.
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
 #include <string>
 
 #include "uncertainty/cuts.h"
-#include "vehicle/crush_profile.h"
+#include "tests/support/iptm.h"
 
 namespace {
 
 using namespace crashfit;
 
-scenario::Scenario iptm() {
-  const auto root = std::filesystem::path(CRASHFIT_SOURCE_DIR);
-  scenario::Scenario s = scenario::load_scenario_file(root / "scenarios" / "iptm-2018-test3.toml");
-  vehicle::resolve_impulse_centroids(s);
-  return s;
-}
-
 void BM_Baseline_Trajectory(benchmark::State& state) {
-  const scenario::Scenario s = iptm();
+  const scenario::Scenario s = test::iptm_scenario();
   const uncertainty::CutsPlan plan = uncertainty::make_cuts_plan(s);
   // EDR A's best Δv at the CG, (1.62, −6.17) mph, and its Δω, 194.2 deg/s (Table 5; Appendix 2).
   const sim::TrajectoryState y = sim::initial_state(sim::Vec2::Zero(), 0.0, sim::Vec2(0.726, -2.758), 3.389);
@@ -37,7 +29,7 @@ void BM_Baseline_Trajectory(benchmark::State& state) {
 BENCHMARK(BM_Baseline_Trajectory)->Unit(benchmark::kMillisecond);
 
 void BM_CutSample(benchmark::State& state) {
-  const scenario::Scenario s = iptm();
+  const scenario::Scenario s = test::iptm_scenario();
   const uncertainty::CutsPlan plan = uncertainty::make_cuts_plan(s);
   std::uint64_t i = 0;
   for (auto _ : state) {
@@ -49,7 +41,7 @@ void BM_CutSample(benchmark::State& state) {
 BENCHMARK(BM_CutSample)->Unit(benchmark::kMillisecond);
 
 void BM_Cuts10k(benchmark::State& state) {
-  const scenario::Scenario s = iptm();
+  const scenario::Scenario s = test::iptm_scenario();
   const uncertainty::CutsPlan plan = uncertainty::make_cuts_plan(s);
   uncertainty::CutsConfig cfg;
   cfg.samples = 10000;

@@ -6,27 +6,19 @@
 // - the same on all threads.
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
 #include <string>
 
 #include "uncertainty/monte_carlo.h"
-#include "vehicle/crush_profile.h"
+#include "tests/support/iptm.h"
 
 namespace {
 
 using namespace crashfit;
 
 // The bundled scenario, in the source tree's scenarios/.
-scenario::Scenario iptm() {
-  const auto root = std::filesystem::path(CRASHFIT_SOURCE_DIR);
-  scenario::Scenario s = scenario::load_scenario_file(root / "scenarios" / "iptm-2018-test3.toml");
-  vehicle::resolve_impulse_centroids(s);
-  return s;
-}
-
 // EDR A only, so that one run is 10^6 trials of one EDR.
 scenario::Scenario iptm_edr_a() {
-  scenario::Scenario s = iptm();
+  scenario::Scenario s = test::iptm_scenario();
   s.vehicles[0].edrs.resize(1);
   std::erase_if(s.uncertainty->inputs, [](const scenario::UncertainInput& u) {
     return u.kind == scenario::UncertainTarget::EdrPosition && u.edr != "A";
@@ -35,7 +27,7 @@ scenario::Scenario iptm_edr_a() {
 }
 
 void BM_Baseline_Correct(benchmark::State& state) {
-  const scenario::Scenario s = iptm();
+  const scenario::Scenario s = test::iptm_scenario();
   const edr::CorrectionInput in = edr::edr_correction_input(s, s.vehicles[0], s.vehicles[0].edrs[0]);
   const edr::CorrectionDef def = edr::correction_defaults();
   for (auto _ : state) {
@@ -47,7 +39,7 @@ void BM_Baseline_Correct(benchmark::State& state) {
 BENCHMARK(BM_Baseline_Correct);
 
 void BM_Trial(benchmark::State& state) {
-  const scenario::Scenario s = iptm();
+  const scenario::Scenario s = test::iptm_scenario();
   const scenario::CorridorDef corridor = state.range(0) != 0 ? scenario::paper_corridor() : scenario::CorridorDef{};
   const uncertainty::Plan plan = uncertainty::make_plan(s, {corridor}, {}, edr::correction_defaults());
   std::uint64_t t = 0;

@@ -48,36 +48,6 @@ std::string polygon(const Frame& f, const std::vector<Vec2>& pts, const std::str
   return "<polygon points=\"" + d + "\" " + attrs + "/>\n";
 }
 
-// Words folded into lines of at most `max_chars` characters (counted as UTF-8 code points), so that
-// a caption stays inside the drawing's width.
-std::vector<std::string> wrap(const std::string& text, std::size_t max_chars) {
-  std::vector<std::string> lines;
-  std::string line, word;
-  auto length = [](const std::string& t) {
-    std::size_t n = 0;
-    for (unsigned char c : t) n += (c & 0xC0) != 0x80;
-    return n;
-  };
-  auto flush_word = [&]() {
-    if (word.empty()) return;
-    if (!line.empty() && length(line) + 1 + length(word) > max_chars) {
-      lines.push_back(line);
-      line.clear();
-    }
-    line += (line.empty() ? "" : " ") + word;
-    word.clear();
-  };
-  for (char c : text) {
-    if (c == ' ') {
-      flush_word();
-    } else {
-      word += c;
-    }
-  }
-  flush_word();
-  if (!line.empty()) lines.push_back(line);
-  return lines;
-}
 
 // A label drawn last, over the fills and the playback layer, with a white halo so that it reads on
 // any colour.
@@ -140,16 +110,16 @@ std::string plan_view_svg(const scenario::Scenario& s, const sim::EventResult& e
   // The caption, folded to the width: sans-serif averages under 0.54 of its size a character.
   const double fs = def.font_px, title_fs = def.font_px * 16.0 / 13.0;
   const auto chars = static_cast<std::size_t>(std::max(40.0, (def.width_px - 20.0) / (0.54 * fs)));
-  std::vector<std::string> caption = wrap(
+  std::vector<std::string> caption = wrap_words(
       "Plan view seen from above, to scale: X to the right, Y down the page; a positive yaw turns clockwise.", chars);
-  for (const auto& line : wrap("Light: at impact; outlines every " + fixed(def.outline_interval_s, 2) +
+  for (const auto& line : wrap_words("Light: at impact; outlines every " + fixed(def.outline_interval_s, 2) +
                                    " s; dark: at rest; dashed: the documented rest (a circle: CG distance only); arrows: the "
                                    "impulse on each vehicle (PDOF)." +
                                    std::string(def.playback_layer ? " Playback: the outline with a black edge, shown once it starts." : ""),
                                chars)) {
     caption.push_back(line);
   }
-  const std::vector<std::string> title = wrap(s.name + ": " + what, static_cast<std::size_t>(chars * 13 / 16));
+  const std::vector<std::string> title = wrap_words(s.name + ": " + what, static_cast<std::size_t>(chars * 13 / 16));
   const double header_px = 0.9 * fs + 1.5 * title_fs * static_cast<double>(title.size()) +
                            1.4 * fs * static_cast<double>(caption.size()) + 0.3 * fs;
   const Frame f{lo_x, lo_y, def.width_px / (hi_x - lo_x), header_px};

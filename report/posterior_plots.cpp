@@ -47,7 +47,7 @@ std::string no_draws_svg(const std::string& title) {
 }
 
 // The helpers below exist file-local in other pictures (nice_step and tick_label in
-// mc_report.cpp and pulse_report.cpp, wrap in plan_view.cpp); these are minimal copies.
+// mc_report.cpp and pulse_report.cpp, each with its own set of steps); these are minimal copies.
 
 // A 1-2-5 step giving about `n` intervals over `span` (> 0).
 double nice_step(double span, int n) {
@@ -62,35 +62,6 @@ double nice_step(double span, int n) {
 // Enough decimals to tell ticks `step` apart.
 int decimals_for(double step) { return std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9))); }
 
-// Words folded into lines of at most `max_chars` code points.
-std::vector<std::string> wrap(const std::string& text, std::size_t max_chars) {
-  auto length = [](const std::string& t) {
-    std::size_t n = 0;
-    for (unsigned char c : t) n += (c & 0xC0) != 0x80;
-    return n;
-  };
-  std::vector<std::string> lines;
-  std::string line, word;
-  auto flush = [&] {
-    if (word.empty()) return;
-    if (!line.empty() && length(line) + 1 + length(word) > max_chars) {
-      lines.push_back(line);
-      line.clear();
-    }
-    line += (line.empty() ? "" : " ") + word;
-    word.clear();
-  };
-  for (char c : text) {
-    if (c == ' ') {
-      flush();
-    } else {
-      word += c;
-    }
-  }
-  flush();
-  if (!line.empty()) lines.push_back(line);
-  return lines;
-}
 
 // Characters of 12 px sans-serif in `width` px (a character averages under 0.54 of the font size,
 // as plan_view.cpp measures).
@@ -326,10 +297,10 @@ std::string corner_plot_svg(const std::vector<PosteriorAxis>& axes, const Corner
                           " points each, an even stride through the draws with both values finite."
                     : "every draw with both values finite.";
   }
-  std::vector<std::string> caption = wrap(text, chars_in(width));
+  std::vector<std::string> caption = wrap_words(text, chars_in(width));
   for (std::size_t i = 0; i < d; ++i) {
     if (views[i].non_finite == 0) continue;
-    for (const std::string& line : wrap(axes[i].label + ": " + std::to_string(views[i].non_finite) + " of " +
+    for (const std::string& line : wrap_words(axes[i].label + ": " + std::to_string(views[i].non_finite) + " of " +
                                             std::to_string(axes[i].values.size()) + " values not finite, left out.",
                                         chars_in(width))) {
       caption.push_back(line);
@@ -398,7 +369,7 @@ std::string trace_plot_svg(const uncertainty::PosteriorPart& part, const std::ve
           std::to_string(S) + " stored steps after " + std::to_string(part.warmup_steps) + " warm-up steps, " +
           (part.thin > 1 ? "one step in " + std::to_string(part.thin) + " stored." : "every step stored.");
   if (stride > 1) text += " One stored step in " + std::to_string(stride) + " drawn.";
-  std::vector<std::string> caption = wrap(text, chars_in(width));
+  std::vector<std::string> caption = wrap_words(text, chars_in(width));
 
   auto label_of = [&](std::size_t i) { return i < labels.size() ? labels[i] : part.names[i]; };
   auto scale_of = [&](std::size_t i) { return i < scale.size() ? scale[i] : 1.0; };
@@ -411,7 +382,7 @@ std::string trace_plot_svg(const uncertainty::PosteriorPart& part, const std::ve
       for (std::size_t r = 0; r < n; ++r) bad += !std::isfinite(e.theta[r * d + i] * scale_of(i) + offset_of(i));
     }
     if (bad == 0) continue;
-    for (const std::string& line : wrap(label_of(i) + ": " + std::to_string(bad) + " of " + std::to_string(all) +
+    for (const std::string& line : wrap_words(label_of(i) + ": " + std::to_string(bad) + " of " + std::to_string(all) +
                                             " draws not finite, left out of the averages.",
                                         chars_in(width))) {
       caption.push_back(line);

@@ -20,3 +20,18 @@ TEST(XmlEscape, OtherTextIsUnchanged) {
 
 }  // namespace
 }  // namespace crashfit::report
+
+namespace crashfit::report {
+namespace {
+
+// Words folded at spaces into lines of at most N code points: every word kept in order, no line
+// longer than N unless it is one word, and "Δv" counts as 2 characters, not its 3 bytes.
+TEST(Markup, WrapWordsFoldsAtSpacesCountingCodePoints) {
+  const std::vector<std::string> lines = wrap_words("the Δv of the Chevy at its CG", 10);
+  EXPECT_EQ(lines, (std::vector<std::string>{"the Δv of", "the Chevy", "at its CG"}));  // "the Δv of" is 9 code points, 10 bytes
+  EXPECT_EQ(wrap_words("incomprehensibilities x", 5), (std::vector<std::string>{"incomprehensibilities", "x"}));
+  EXPECT_TRUE(wrap_words("", 5).empty());
+}
+
+}  // namespace
+}  // namespace crashfit::report
