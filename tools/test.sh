@@ -57,9 +57,11 @@ cmake --build build-asan -j"$(nproc)"
 sanitizer_skip='^(TireContinuity\.NoJumpAcrossAnyBranchSurface|Fit\.IptmLaboratoryAcceptance|Fit\.IptmRealCaseAcceptance'
 sanitizer_skip+='|UnitsScan\.EverySubcommandOnUsScenariosPrintsNoSiUnit|Vehicles\.SpecScenarioRunsEverySubcommand'
 sanitizer_skip+='|Cli\.FitWritesTheJsonAndTheReport'
-# The two conjugate-normal posteriors (3200 draws on the full simulator, 4 s each here): the
-# sampler and the event target run under the sanitizers in EventPosterior's other tests.
-sanitizer_skip+='|EventPosterior\.NormalPriorAndRecordedSpeedGiveTheConjugatePosterior|EventPosterior\.ATargetsSigmaReplacesItsTolerance)$'
+# The four statistical posteriors on the full simulator (1600-3200 draws, 2-4 s each here, 15-28 s
+# under the sanitizers): the sampler and the event target run under the sanitizers in
+# EventPosterior's other tests and in PosteriorCommand.*.
+sanitizer_skip+='|EventPosterior\.NormalPriorAndRecordedSpeedGiveTheConjugatePosterior|EventPosterior\.ATargetsSigmaReplacesItsTolerance'
+sanitizer_skip+='|EventPosterior\.AnEstimatedYawInertiaHasTheMeasuredSpreadAsItsPrior|EventPosterior\.TheProbabilityOfAStatementIsTheShareOfDraws)$'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E "$sanitizer_skip"
 
