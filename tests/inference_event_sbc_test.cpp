@@ -3,8 +3,8 @@
 // the Chevy's side unknown, its evidence the Chevy's rest (displacement and rotation) and the impact
 // point and a recorded pre-crash speed, each synthesised from a truth drawn from the prior, with the likelihood's noise. The
 // ranks of the truths must be uniform (χ², p > 0.01) and the 50 % and 90 % intervals must cover
-// within the binomial 99 % band. CI runs N = 12 replications (CRASHFIT_SBC_REPLICATIONS sets N:
-// tools/validate-posterior.sh runs 200 and docs/validation.md records the histogram).
+// within the binomial 99 % band. CRASHFIT_SBC_REPLICATIONS sets N (default 12); the
+// validation script runs it and docs/validation.md records the histogram.
 #include "inference/event_sbc.h"
 
 #include <gtest/gtest.h>
@@ -66,12 +66,10 @@ std::uint64_t replications() {
   return n != nullptr ? std::strtoull(n, nullptr, 10) : 12;
 }
 
-// A known failure, disabled (docs/validation.md, "Simulation-based calibration of the event"): at
-// this budget (900 steps of 32 walkers per replication, ~7 s) the sampler has not converged on
-// the full simulator in every replication (13 of 40 have too few independent draws at their
-// autocorrelation time), so the check fails on the sampler's convergence before it can judge the
-// calibration; the ranks it records pass. tools/validate-posterior.sh runs it with
-// --gtest_also_run_disabled_tests.
+// Disabled in CI for its time, not a known failure: each replication runs until every bulk and
+// tail ESS reaches 200 (10-20 s here), so even N = 12 would take minutes. tools/validate-posterior.sh
+// runs it with --gtest_also_run_disabled_tests (docs/validation.md: N = 40 passes). With a fixed
+// 300 stored steps instead, a third of the replications had too few independent draws.
 TEST(EventSbc, DISABLED_TheTboneRanksAreUniformAndTheIntervalsCover) {
   const optimizer::FitProblem p = tbone();
   EventSbcDef def;
@@ -80,11 +78,13 @@ TEST(EventSbc, DISABLED_TheTboneRanksAreUniformAndTheIntervalsCover) {
   def.sbc.draws = 99;
   def.sbc.bins = def.sbc.replications >= 100 ? 20 : 5;  // at least 4 expected ranks per bin
   def.posterior = posterior_defaults();
-  // 4 ensembles × 8 walkers, 600 warm-up and 300 stored steps: a long run of this posterior
-  // (1000 + 2000 steps) measured τ ≈ 36 steps and R̂ 1.01, so the warm-up is ~17τ from starts
-  // dispersed over the prior, and 99 draws at spacing τ fit in the stored steps.
-  def.posterior.draws = 32 * 300;
+  // 4 ensembles × 8 walkers, 600 warm-up steps, then sampling until every bulk and tail ESS reaches
+  // 200 (at most 1500 stored steps): a long run of this posterior (1000 + 2000 steps) measured
+  // τ ≈ 36 steps and R̂ 1.01, so the warm-up is ~17τ from starts dispersed over the prior, and an
+  // ESS of 200 holds the 99 draws at spacing τ.
+  def.posterior.draws = 32 * 1500;
   def.posterior.warmup_steps = 600;
+  def.posterior.target_ess = 200.0;  // ends early once every bulk and tail ESS reaches 200
   def.posterior.threads = 2;
   const EventSbcResult r = run_event_sbc(p, def);
   std::printf("SBC of the T-bone: %llu replications (%llu failed, %llu with some R-hat > 1.01), %.0f s\n",
