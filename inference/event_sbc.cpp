@@ -2,21 +2,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <numbers>
 
 #include "units/input_error.h"
 
 namespace crashfit::inference {
 
-namespace {
-
-// A standard normal draw (Box–Muller; the cosine branch, two uniforms).
-double normal(uncertainty::Stream& g) {
-  const double u1 = g.uniform01_open_low(), u2 = g.uniform01();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
-
-}  // namespace
 
 std::optional<optimizer::FitProblem> synthetic_evidence(const optimizer::FitProblem& p, const double* theta,
                                                         uncertainty::Stream& g) {
@@ -43,7 +33,7 @@ std::optional<optimizer::FitProblem> synthetic_evidence(const optimizer::FitProb
     };
     const auto noisy = [&](const char* name) {
       for (const auto& r : res)
-        if (r.name == name) return r.simulated + r.sigma * normal(g);
+        if (r.name == name) return r.simulated + r.sigma * uncertainty::sample_standard_normal(g);
       return 0.0;
     };
     const std::size_t k = static_cast<std::size_t>(t.role - 1);
@@ -53,15 +43,18 @@ std::optional<optimizer::FitProblem> synthetic_evidence(const optimizer::FitProb
         const sim::TrajectoryResult& tr = e.vehicles[k].trajectory;
         if (r.position_W_m) {
           const double s = sigma("position");
-          r.position_W_m = tr.rest_position_W_m + s * Eigen::Vector2d(normal(g), normal(g));
+          // Drawn in a stated order: the order of a call's arguments is unspecified.
+          const double zx = uncertainty::sample_standard_normal(g);
+          const double zy = uncertainty::sample_standard_normal(g);
+          r.position_W_m = tr.rest_position_W_m + s * Eigen::Vector2d(zx, zy);
         }
-        if (r.heading_rad) r.heading_rad = tr.rest_heading_rad + sigma("heading") * normal(g);
+        if (r.heading_rad) r.heading_rad = tr.rest_heading_rad + sigma("heading") * uncertainty::sample_standard_normal(g);
         if (r.cg_displacement_m) r.cg_displacement_m = noisy("displacement");
         if (r.rotation_rad) r.rotation_rad = noisy("rotation");
         break;
       }
       case scenario::FitTargetKind::ImpactPoint: t.crush_point_B_m = {noisy("x"), noisy("y")}; break;
-      case scenario::FitTargetKind::Dv: t.def.dv_B_mps = Eigen::Vector2d(noisy("dv_x"), noisy("dv_y")); break;
+      case scenario::FitTargetKind::Dv: t.def.dv_B_mps = Eigen::Vector2d{noisy("dv_x"), noisy("dv_y")}; break;  // braces: left to right
       case scenario::FitTargetKind::Domega: t.def.domega_radps = noisy("domega"); break;
       case scenario::FitTargetKind::Speed: t.def.speed_mps = noisy("speed"); break;
       case scenario::FitTargetKind::EdrDv: t.edr_dv_B_mps = {noisy("dv_x"), noisy("dv_y")}; break;

@@ -65,14 +65,19 @@ inline double sample_triangular(Stream& g, double lo, double c, double hi) {
   return hi - std::sqrt((1.0 - u) * w * (hi - c));
 }
 
-// A standard normal truncated to [−k, k] (k >= 1), by the Box–Muller transform (Box & Muller
-// 1958) and rejection of draws beyond ±k (accepted with probability >= 0.68 at k = 1). The cosine
-// branch only, so each attempt uses two uniforms.
+// A standard normal by the Box–Muller transform (Box & Muller 1958), the cosine branch only, so
+// each draw uses two uniforms.
+inline double sample_standard_normal(Stream& g) {
+  const double u1 = g.uniform01_open_low();
+  const double u2 = g.uniform01();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+// A standard normal truncated to [−k, k] (k >= 1), by rejection of draws beyond ±k (accepted with
+// probability >= 0.68 at k = 1).
 inline double sample_truncated_standard_normal(Stream& g, double k) {
   for (;;) {
-    const double u1 = g.uniform01_open_low();
-    const double u2 = g.uniform01();
-    const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    const double z = sample_standard_normal(g);
     if (std::abs(z) <= k) return z;
   }
 }
