@@ -48,4 +48,9 @@ echo "compare-json: pulse-synth" >&2
 (cd "$out/files" && "$bin_abs" pulse --scenario "$top/$scenario" --edr A --synthesize synth-A.csv --json) \
   2>"$out/pulse-synth.stderr" | strip >"$out/pulse-synth.json"
 run pulse-sweep pulse --scenario "$scenario" --edr A --sweep --json
+run posterior posterior "$scenario" --json --draws 2000 --threads 2 --out "$out/files/posterior"
+run posterior-edr posterior "$scenario" --variant edr_A --json --draws 1000 --threads 2 --probability "buick.speed > 30 mph"
+# The case report is one HTML page; its provenance block carries the version and the wall times.
+echo "compare-json: report" >&2
+"$bin" report "$scenario" --out "$out/files/report" --posterior-draws 1000 2>"$out/report.stderr" >/dev/null
 echo "compare-json: wrote $out" >&2
