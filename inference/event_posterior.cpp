@@ -10,7 +10,7 @@
 
 #include "sim/impact_stage.h"
 #include "uncertainty/rng.h"
-#include "uncertainty/special_functions.h"
+#include "geom/special_functions.h"
 #include "units/input_error.h"
 
 namespace crashfit::inference {
@@ -55,10 +55,10 @@ double sample_prior_of(const optimizer::Parameter& q, uncertainty::Stream& g) {
     case FitPriorKind::Uniform: return uncertainty::sample_uniform(g, lo, hi);
     case FitPriorKind::Normal: {
       // The normal truncated to [lo, hi] by its inverse CDF: u uniform on [Φ(a), Φ(b)].
-      const double a = uncertainty::normal_cdf((lo - pr.mean) / pr.sd);
-      const double b = uncertainty::normal_cdf((hi - pr.mean) / pr.sd);
+      const double a = geom::normal_cdf((lo - pr.mean) / pr.sd);
+      const double b = geom::normal_cdf((hi - pr.mean) / pr.sd);
       const double u = std::clamp(a + (b - a) * g.uniform01(), 1e-300, 1.0 - 1e-16);
-      return std::clamp(pr.mean + pr.sd * uncertainty::normal_quantile(u), lo, hi);
+      return std::clamp(pr.mean + pr.sd * geom::normal_quantile(u), lo, hi);
     }
     case FitPriorKind::Triangular: return uncertainty::sample_triangular(g, lo, pr.mode, hi);
   }
@@ -103,19 +103,7 @@ std::vector<const double*> draw_pointers(const uncertainty::PosteriorPart& part)
 
 }  // namespace
 
-PosteriorDef posterior_defaults() {
-  PosteriorDef d;
-  d.walkers = 0;
-  d.ensembles = 4;
-  d.draws = 40000;
-  d.warmup_steps = 0;
-  d.threads = 0;
-  d.predictive_draws = 200;
-  d.prior_draws = 4000;
-  d.rhat_warn = 1.01;
-  d.mode_jump_fraction = 0.1;
-  return d;
-}
+PosteriorDef posterior_defaults() { return PosteriorDef{}; }
 
 bool is_constant(const uncertainty::Summary& s) { return !(s.sd > 1e-9 * std::max(1.0, std::abs(s.mean))); }
 

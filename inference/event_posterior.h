@@ -36,15 +36,15 @@ namespace crashfit::inference {
 
 struct PosteriorDef {
   std::size_t walkers = 0;          // W per ensemble; 0: 2·max(d, 4) for d free parameters
-  std::uint64_t ensembles = 0;      // K independent ensembles (the chains R̂ compares)
-  std::uint64_t draws = 0;          // stored draws in all: steps per ensemble = draws/(K·W)
+  std::uint64_t ensembles = 4;      // K independent ensembles (the chains R̂ compares)
+  std::uint64_t draws = 40000;      // stored draws in all: steps per ensemble = draws/(K·W)
   std::uint64_t warmup_steps = 0;   // discarded steps per ensemble; 0: as many as the stored steps
   std::optional<double> target_ess; // end early when min(bulk, tail ESS) reaches it
   unsigned threads = 0;             // 0: oneTBB's default concurrency
-  std::size_t predictive_draws = 0; // nearly independent draws simulated to rest for the predictive
-  std::size_t prior_draws = 0;      // prior draws for the prior's interval of every quantity
-  double rhat_warn = 0.0;           // warn when a quantity's R̂ exceeds it
-  double mode_jump_fraction = 0.0;  // share of DE-MCMC mode jumps (uncertainty::SamplerDef)
+  std::size_t predictive_draws = 200; // nearly independent draws simulated to rest for the predictive
+  std::size_t prior_draws = 4000;     // prior draws for the prior's interval of every quantity
+  double rhat_warn = 1.01;            // warn when a quantity's R̂ exceeds it
+  double mode_jump_fraction = 0.1;    // share of DE-MCMC mode jumps (uncertainty::SamplerDef)
 };
 // walkers = 0 (2·max(d, 4): Goodman & Weare need W > d, emcee recommends W >= 2d, and a few more
 //   than 2d keep the stretch move from collapsing into a subspace in small d);
@@ -59,8 +59,8 @@ struct PosteriorDef {
 // rhat_warn = 1.01 (Vehtari et al. 2021);
 // mode_jump_fraction = 0.1 (ter Braak 2006's γ = 1 every 10th generation): the posterior of a
 //   reconstruction can have separate modes (the IPTM Chevy's steer either way, docs/validation.md),
-//   between which the stretch move alone does not carry walkers. PosteriorDef{} != posterior_defaults(): the zeros of
-// walkers and warmup_steps are rules, the others are set by the function.
+//   between which the stretch move alone does not carry walkers.
+// The in-class values are these defaults, and posterior_defaults() returns PosteriorDef{}.
 PosteriorDef posterior_defaults();
 
 // A quantity's prior interval (the central 95 %) beside its posterior summary.

@@ -6,6 +6,8 @@
 #include <limits>
 #include <nlopt.hpp>
 
+#include "geom/special_functions.h"
+
 namespace crashfit::optimizer {
 
 namespace {
@@ -230,37 +232,6 @@ Profile profile_parameter(const FitProblem& p, const FitOptions& o, const std::v
   return pr;
 }
 
-// The regularised upper incomplete gamma function Q(a, x) = Γ(a, x)/Γ(a): the series of
-// Abramowitz & Stegun 6.5.29 for P = 1 − Q when x < a + 1, else the continued fraction of
-// A&S 6.5.31 (evaluated by the modified Lentz method).
-double gamma_q(double a, double x) {
-  if (x <= 0.0) return 1.0;
-  const double log_prefactor = a * std::log(x) - x - std::lgamma(a);
-  if (x < a + 1.0) {
-    double term = 1.0 / a, sum = term;
-    for (int n = 1; n < 1000 && std::abs(term) > 1e-16 * std::abs(sum); ++n) {
-      term *= x / (a + n);
-      sum += term;
-    }
-    return 1.0 - sum * std::exp(log_prefactor);
-  }
-  const double tiny = 1e-300;
-  double b = x + 1.0 - a, c = 1.0 / tiny, dd = 1.0 / b, h = dd;
-  for (int n = 1; n < 1000; ++n) {
-    const double an = -n * (n - a);
-    b += 2.0;
-    dd = an * dd + b;
-    if (std::abs(dd) < tiny) dd = tiny;
-    c = b + an / c;
-    if (std::abs(c) < tiny) c = tiny;
-    dd = 1.0 / dd;
-    const double delta = dd * c;
-    h *= delta;
-    if (std::abs(delta - 1.0) < 1e-16) break;
-  }
-  return std::exp(log_prefactor) * h;
-}
-
 FitQuality assess_quality(const Evaluation& best, const FitOptions& o) {
   FitQuality q;
   if (!best.ok) return q;
@@ -275,7 +246,7 @@ FitQuality assess_quality(const Evaluation& best, const FitOptions& o) {
     }
   }
   if (q.residuals == 0) return q;
-  q.objective_limit = chi_square_quantile(q.residuals, o.inconsistent_probability);
+  q.objective_limit = geom::chi_square_quantile(q.residuals, o.inconsistent_probability);
   char buf[256];
   if (q.max_abs_residual > o.inconsistent_residual) {
     std::snprintf(buf, sizeof buf, "the residual of %s is %.3g tolerances (the limit is %.3g)", q.worst.c_str(),
@@ -292,28 +263,7 @@ FitQuality assess_quality(const Evaluation& best, const FitOptions& o) {
 
 }  // namespace
 
-FitOptions fit_options_defaults() {
-  FitOptions o;
-  o.global = FitGlobalAlgorithm::DirectL;
-  o.local = FitLocalAlgorithm::Bobyqa;
-  o.max_evaluations = 2000;
-  o.time_budget_s = 10.0;
-  o.global_share = 0.5;
-  o.multistart = 16;
-  o.local_xtol = 1e-7;
-  o.local_initial_step = 0.05;
-  o.failure_penalty = 1e6;
-  o.profile = FitProfileMode::Reoptimize;
-  o.profile_threshold = 1.0;
-  o.profile_evaluations = 60;
-  o.profile_first_step = 1.0 / 64.0;
-  o.profile_bisections = 5;
-  o.undetermined_width = 0.5;
-  o.flat_rise = 1.0 / 16.0;
-  o.inconsistent_residual = 3.0;
-  o.inconsistent_probability = 1e-3;
-  return o;
-}
+FitOptions fit_options_defaults() { return FitOptions{}; }
 
 const char* undetermined_name(Undetermined u) {
   switch (u) {
@@ -322,17 +272,6 @@ const char* undetermined_name(Undetermined u) {
     case Undetermined::Flat: return "flat";
   }
   return "?";
-}
-
-double chi_square_quantile(int k, double p) {
-  // Q(k/2, x/2) falls from 1 at x = 0 to 0; bisect on a bracket grown until it holds p.
-  double lo = 0.0, hi = std::max(1.0, 2.0 * k);
-  while (gamma_q(0.5 * k, 0.5 * hi) > p) hi *= 2.0;
-  for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (gamma_q(0.5 * k, 0.5 * mid) > p ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
 }
 
 scenario::FitDef fit_configuration(const scenario::Scenario& s, const std::string& variant) {

@@ -34,24 +34,24 @@ namespace crashfit::optimizer {
 struct FitOptions {
   scenario::FitGlobalAlgorithm global = scenario::FitGlobalAlgorithm::DirectL;
   scenario::FitLocalAlgorithm local = scenario::FitLocalAlgorithm::Bobyqa;
-  int max_evaluations = 0;
-  double time_budget_s = 0.0;
-  double global_share = 0.0;
-  int multistart = 0;
-  double local_xtol = 0.0;
-  double local_initial_step = 0.0;
-  double failure_penalty = 0.0;
+  int max_evaluations = 2000;
+  double time_budget_s = 10.0;
+  double global_share = 0.5;
+  int multistart = 16;
+  double local_xtol = 1e-7;
+  double local_initial_step = 0.05;
+  double failure_penalty = 1e6;
   scenario::FitProfileMode profile = scenario::FitProfileMode::Reoptimize;
-  double profile_threshold = 0.0;
-  int profile_evaluations = 0;
-  double profile_first_step = 0.0;
-  int profile_bisections = 0;
+  double profile_threshold = 1.0;
+  int profile_evaluations = 60;
+  double profile_first_step = 1.0 / 64.0;
+  int profile_bisections = 5;
   // What the evidence determines (Profile::determined) and whether the fit reproduces it at all
   // (FitQuality), below.
-  double undetermined_width = 0.0;
-  double flat_rise = 0.0;
-  double inconsistent_residual = 0.0;
-  double inconsistent_probability = 0.0;
+  double undetermined_width = 0.5;
+  double flat_rise = 1.0 / 16.0;
+  double inconsistent_residual = 3.0;
+  double inconsistent_probability = 1e-3;
 };
 
 // The defaults, each with its unit and reason:
@@ -101,6 +101,7 @@ struct FitOptions {
 //     the likelihood weighting does, uncertainty/cuts.h), a fit that agrees with its evidence
 //     gives either in under 0.3 % of cases; FitQuality then says the fit does not reproduce the
 //     evidence, and the CLI exits 1.
+// The in-class values are these defaults, and fit_options_defaults() returns FitOptions{}.
 FitOptions fit_options_defaults();
 
 // The configuration to run: the scenario's [fit] as written (variant empty), or with the
@@ -163,9 +164,6 @@ struct FitQuality {
   std::string reason;             // empty when consistent
 };
 
-// The (1 − p) quantile of the χ² distribution with k degrees of freedom (k >= 1): the x with
-// Q(k/2, x/2) = p, Q the regularised upper incomplete gamma function (Abramowitz & Stegun 26.4.19).
-double chi_square_quantile(int k, double p);
 
 struct FitResult {
   std::vector<double> x_best;   // SI, in the order of problem.parameters

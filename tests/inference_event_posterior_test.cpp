@@ -221,3 +221,29 @@ TEST(EventPosterior, AnEstimatedYawInertiaHasTheMeasuredSpreadAsItsPrior) {
 
 }  // namespace
 }  // namespace crashfit::inference
+
+#include "tests/support/defaults.h"
+
+namespace crashfit::inference {
+namespace {
+
+// Every default of PosteriorDef is its in-class value and what posterior_defaults() returns, as
+// event_posterior.h documents them.
+TEST(EventPosterior, DefaultsAreTheInClassValues) {
+  const PosteriorDef in_class{}, fn = posterior_defaults();
+  using test::expect_default;
+  expect_default<std::size_t>(in_class.walkers, fn.walkers, 0, "walkers");
+  expect_default<std::uint64_t>(in_class.ensembles, fn.ensembles, 4, "ensembles");
+  expect_default<std::uint64_t>(in_class.draws, fn.draws, 40000, "draws");
+  expect_default<std::uint64_t>(in_class.warmup_steps, fn.warmup_steps, 0, "warmup_steps");
+  EXPECT_FALSE(in_class.target_ess.has_value());
+  EXPECT_FALSE(fn.target_ess.has_value());
+  expect_default(in_class.threads, fn.threads, 0u, "threads");
+  expect_default<std::size_t>(in_class.predictive_draws, fn.predictive_draws, 200, "predictive_draws");
+  expect_default<std::size_t>(in_class.prior_draws, fn.prior_draws, 4000, "prior_draws");
+  expect_default(in_class.rhat_warn, fn.rhat_warn, 1.01, "rhat_warn");
+  expect_default(in_class.mode_jump_fraction, fn.mode_jump_fraction, 0.1, "mode_jump_fraction");
+}
+
+}  // namespace
+}  // namespace crashfit::inference

@@ -457,16 +457,6 @@ TEST(Fit, QualityFlagsAFitThatMissesItsEvidence) {
   EXPECT_NE(bad.quality.reason.find("chevy.rest.position"), std::string::npos) << bad.quality.reason;
 }
 
-// The χ² quantiles against their printed values (Abramowitz & Stegun, Table 26.8) and the closed
-// form of two degrees of freedom, Q = exp(−x/2), x = −2 ln p.
-TEST(Fit, ChiSquareQuantiles) {
-  EXPECT_NEAR(chi_square_quantile(1, 1e-3), 10.828, 5e-4);
-  EXPECT_NEAR(chi_square_quantile(4, 1e-3), 18.467, 5e-4);
-  EXPECT_NEAR(chi_square_quantile(10, 1e-3), 29.588, 5e-4);
-  EXPECT_NEAR(chi_square_quantile(30, 0.05), 43.773, 5e-4);
-  EXPECT_NEAR(chi_square_quantile(2, 0.05), -2.0 * std::log(0.05), 1e-9);
-}
-
 // [fit.variants.NAME] adds its targets to [fit]; an unknown name is an InputError at [fit].
 TEST(Fit, VariantsAddTheirTargets) {
   const auto s = iptm();
@@ -603,6 +593,39 @@ TEST(Fit, IptmLaboratoryAcceptance) {
   for (const auto& t : r.best.targets)
     for (const auto& res : t.residuals) EXPECT_LT(std::abs(res.scaled), 0.05) << res.name;
   print_fit("IPTM, laboratory", k);
+}
+
+}  // namespace
+}  // namespace crashfit::optimizer
+
+#include "tests/support/defaults.h"
+
+namespace crashfit::optimizer {
+namespace {
+
+// Every default of FitOptions is its in-class value and what fit_options_defaults() returns, as
+// fit.h documents them.
+TEST(Fit, OptionDefaultsAreTheInClassValues) {
+  const FitOptions in_class{}, fn = fit_options_defaults();
+  using test::expect_default;
+  expect_default(in_class.global, fn.global, scenario::FitGlobalAlgorithm::DirectL, "global");
+  expect_default(in_class.local, fn.local, scenario::FitLocalAlgorithm::Bobyqa, "local");
+  expect_default(in_class.max_evaluations, fn.max_evaluations, 2000, "max_evaluations");
+  expect_default(in_class.time_budget_s, fn.time_budget_s, 10.0, "time_budget_s");
+  expect_default(in_class.global_share, fn.global_share, 0.5, "global_share");
+  expect_default(in_class.multistart, fn.multistart, 16, "multistart");
+  expect_default(in_class.local_xtol, fn.local_xtol, 1e-7, "local_xtol");
+  expect_default(in_class.local_initial_step, fn.local_initial_step, 0.05, "local_initial_step");
+  expect_default(in_class.failure_penalty, fn.failure_penalty, 1e6, "failure_penalty");
+  expect_default(in_class.profile, fn.profile, scenario::FitProfileMode::Reoptimize, "profile");
+  expect_default(in_class.profile_threshold, fn.profile_threshold, 1.0, "profile_threshold");
+  expect_default(in_class.profile_evaluations, fn.profile_evaluations, 60, "profile_evaluations");
+  expect_default(in_class.profile_first_step, fn.profile_first_step, 1.0 / 64.0, "profile_first_step");
+  expect_default(in_class.profile_bisections, fn.profile_bisections, 5, "profile_bisections");
+  expect_default(in_class.undetermined_width, fn.undetermined_width, 0.5, "undetermined_width");
+  expect_default(in_class.flat_rise, fn.flat_rise, 1.0 / 16.0, "flat_rise");
+  expect_default(in_class.inconsistent_residual, fn.inconsistent_residual, 3.0, "inconsistent_residual");
+  expect_default(in_class.inconsistent_probability, fn.inconsistent_probability, 1e-3, "inconsistent_probability");
 }
 
 }  // namespace

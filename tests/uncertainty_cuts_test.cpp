@@ -383,3 +383,21 @@ TEST(Cuts, LikelihoodWeightingIsThreadInvariantAndMovesTowardsTheTruth) {
 
 }  // namespace
 }  // namespace crashfit::uncertainty
+
+#include "tests/support/defaults.h"
+
+namespace crashfit::uncertainty {
+namespace {
+
+// Every default of CutsDef is its in-class value and what cuts_defaults() returns, as cuts.h
+// documents them.
+TEST(Cuts, DefaultsAreTheInClassValues) {
+  const CutsDef in_class{}, fn = cuts_defaults();
+  using test::expect_default;
+  expect_default<std::uint64_t>(in_class.samples, fn.samples, 10000, "samples");
+  expect_default<std::uint64_t>(in_class.chunk_samples, fn.chunk_samples, 16, "chunk_samples");
+  expect_default<std::uint64_t>(in_class.weighted_trials, fn.weighted_trials, 2000, "weighted_trials");
+}
+
+}  // namespace
+}  // namespace crashfit::uncertainty

@@ -637,3 +637,23 @@ TEST(EnsembleSampler, ModeJumpShareIsCheckedAndPartOfTheIdentity) {
 
 }  // namespace
 }  // namespace crashfit::uncertainty
+
+#include "tests/support/defaults.h"
+
+namespace crashfit::uncertainty {
+namespace {
+
+// Every default of SamplerDef is its in-class value and what sampler_defaults() returns, as
+// ensemble_sampler.h documents them.
+TEST(EnsembleSampler, DefaultsAreTheInClassValues) {
+  const SamplerDef in_class{}, fn = sampler_defaults();
+  using test::expect_default;
+  expect_default(in_class.stretch_a, fn.stretch_a, 2.0, "stretch_a");
+  expect_default(in_class.mode_jump_fraction, fn.mode_jump_fraction, 0.0, "mode_jump_fraction");
+  expect_default(in_class.init_attempts, fn.init_attempts, 1000, "init_attempts");
+  expect_default(in_class.ball_truncation_sd, fn.ball_truncation_sd, 3.0, "ball_truncation_sd");
+  expect_default<std::uint64_t>(in_class.ess_check_every, fn.ess_check_every, 100, "ess_check_every");
+}
+
+}  // namespace
+}  // namespace crashfit::uncertainty

@@ -547,3 +547,26 @@ TEST(MonteCarlo, EstimatedInertiaCarriesTheMeasuredSpread) {
 
 }  // namespace
 }  // namespace crashfit::uncertainty
+
+#include "tests/support/defaults.h"
+
+namespace crashfit::uncertainty {
+namespace {
+
+// Every default of McDef is its in-class value and what mc_defaults() returns, as monte_carlo.h
+// documents them; its correction is edr's own defaults.
+TEST(MonteCarlo, DefaultsAreTheInClassValues) {
+  const McDef in_class{}, fn = mc_defaults();
+  using test::expect_default;
+  expect_default<std::uint64_t>(in_class.trials, fn.trials, 100000, "trials");
+  expect_default<std::uint64_t>(in_class.chunk_trials, fn.chunk_trials, 8192, "chunk_trials");
+  expect_default(in_class.chunks_per_thread_per_wave, fn.chunks_per_thread_per_wave, 4, "chunks_per_thread_per_wave");
+  const edr::CorrectionDef c = edr::correction_defaults();
+  for (const McDef* d : {&in_class, &fn}) {
+    EXPECT_EQ(d->correction.singular_det_R, c.singular_det_R);
+    EXPECT_EQ(d->correction.warn_det_R, c.warn_det_R);
+  }
+}
+
+}  // namespace
+}  // namespace crashfit::uncertainty

@@ -68,7 +68,7 @@ RestTarget target_of(const scenario::Scenario& s, const scenario::CutsScenarioDe
 
 }  // namespace
 
-CutsDef cuts_defaults() { return CutsDef{10000, 16, 2000}; }
+CutsDef cuts_defaults() { return CutsDef{}; }
 
 double RestResidual::max_abs() const {
   double m = 0.0;

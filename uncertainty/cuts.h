@@ -41,15 +41,16 @@
 namespace crashfit::uncertainty {
 
 struct CutsDef {
-  std::uint64_t samples = 0;          // when neither the scenario nor the caller gives a number
-  std::uint64_t chunk_samples = 0;    // samples per task: the granularity of the threads
-  std::uint64_t weighted_trials = 0;  // trials per EDR and corridor of the likelihood weighting
+  std::uint64_t samples = 10000;         // when neither the scenario nor the caller gives a number
+  std::uint64_t chunk_samples = 16;      // samples per task: the granularity of the threads
+  std::uint64_t weighted_trials = 2000;  // trials per EDR and corridor of the likelihood weighting
 };
 // samples = 10000 (the 10^4 trajectory simulations: about 200 accepted with the IPTM
 // file's ranges, enough to place the extremes, docs/validation.md); chunk_samples = 16 (a sample is
 // about a millisecond, so a task of 16 is long against the scheduling cost and short against the
 // run); weighted_trials = 2000 (each trial is a trajectory: 8 EDR-corridor runs of the IPTM file
-// are 16000 simulations, about 10 s on two cores).
+// are 16000 simulations, about 10 s on two cores). The in-class values are these defaults, and
+// cuts_defaults() returns CutsDef{}.
 CutsDef cuts_defaults();
 
 // Why a sample has no verdict.

@@ -45,15 +45,7 @@ std::uint64_t sampler_stream_key(std::uint64_t seed, std::uint64_t ensemble, std
   return stream_key(mix64(seed ^ kSamplerDomain), ensemble, step, walker);
 }
 
-SamplerDef sampler_defaults() {
-  SamplerDef d;
-  d.stretch_a = 2.0;
-  d.mode_jump_fraction = 0.0;
-  d.init_attempts = 1000;
-  d.ball_truncation_sd = 3.0;
-  d.ess_check_every = 100;
-  return d;
-}
+SamplerDef sampler_defaults() { return SamplerDef{}; }
 
 struct EnsembleSampler::Ensemble {
   EnsembleDraws d;                  // the counters here are those of the part continued from

@@ -62,13 +62,13 @@ Target make_target(std::vector<double> lo, std::vector<double> hi, Make make, Lo
 }
 
 struct SamplerDef {
-  double stretch_a = 0.0;
+  double stretch_a = 2.0;
   // The share of moves that are differential-evolution mode jumps instead of stretch moves
   // (below), each walker choosing by its own uniform.
   double mode_jump_fraction = 0.0;
-  int init_attempts = 0;
-  double ball_truncation_sd = 0.0;
-  std::uint64_t ess_check_every = 0;
+  int init_attempts = 1000;
+  double ball_truncation_sd = 3.0;
+  std::uint64_t ess_check_every = 100;
 };
 // stretch_a = 2 (Goodman & Weare 2010, §3, and emcee's default);
 // mode_jump_fraction = 0 (the stretch move alone, as published). A walker cannot leave a mode by a
@@ -83,6 +83,7 @@ struct SamplerDef {
 // init_attempts = 1000 candidate starts per walker before the run reports InitFailed;
 // ball_truncation_sd = 3 (a ball start's normal is cut at ±3 sd, so a start stays near the point);
 // ess_check_every = 100 stored steps between checks of the target ESS.
+// The in-class values are these defaults, and sampler_defaults() returns SamplerDef{}.
 SamplerDef sampler_defaults();
 
 struct Init {

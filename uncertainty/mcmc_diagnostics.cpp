@@ -8,7 +8,7 @@
 #include <numeric>
 #include <unsupported/Eigen/FFT>
 
-#include "uncertainty/special_functions.h"
+#include "geom/special_functions.h"
 
 namespace crashfit::uncertainty {
 namespace {
@@ -170,7 +170,7 @@ std::vector<double> rank_normalise(std::span<const double> x) {
     std::size_t j = i + 1;
     while (j < S && x[order[j]] == x[order[i]]) ++j;
     const double r = 0.5 * static_cast<double>(i + 1 + j);  // the average of ranks i+1 .. j
-    const double v = normal_quantile((r - 0.375) / (static_cast<double>(S) + 0.25));
+    const double v = geom::normal_quantile((r - 0.375) / (static_cast<double>(S) + 0.25));
     for (std::size_t k = i; k < j; ++k) z[order[k]] = v;
     i = j;
   }
@@ -198,7 +198,7 @@ double mcse_quantile(std::span<const double> x, std::span<const double> sorted, 
   const double a = ess * p + 1.0, b = ess * (1.0 - p) + 1.0;
   const double S = static_cast<double>(sorted.size());
   auto at = [&](double u) {
-    const double k = std::clamp(std::ceil(beta_quantile(u, a, b) * S), 1.0, S);
+    const double k = std::clamp(std::ceil(geom::beta_quantile(u, a, b) * S), 1.0, S);
     return sorted[static_cast<std::size_t>(k) - 1];
   };
   // Φ(−1) and Φ(1).

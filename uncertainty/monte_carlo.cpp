@@ -251,14 +251,7 @@ bool passes(const SelectionCut& cut, double dv1_mag_mps, double domega1_abs_radp
          cut.domega2_abs_radps.contains(domega2_abs_radps);
 }
 
-McDef mc_defaults() {
-  McDef d;
-  d.trials = 100000;
-  d.chunk_trials = 8192;
-  d.chunks_per_thread_per_wave = 4;
-  d.correction = edr::correction_defaults();
-  return d;
-}
+McDef mc_defaults() { return McDef{}; }
 
 std::array<double, 2> sample_offsets(const Perturbation& p, Stream& g) {
   std::array<double, 2> d{0.0, 0.0};

@@ -73,14 +73,15 @@ struct SelectionCut {
 bool passes(const SelectionCut& cut, double dv1_mag_mps, double domega1_abs_radps, double domega2_abs_radps);
 
 struct McDef {
-  std::uint64_t trials = 0;            // when neither the scenario nor the caller gives a number
-  std::uint64_t chunk_trials = 0;      // trials per task: the granularity of threads and budget
-  int chunks_per_thread_per_wave = 0;  // a wave is this many chunks per thread; the time budget
+  std::uint64_t trials = 100000;       // when neither the scenario nor the caller gives a number
+  std::uint64_t chunk_trials = 8192;   // trials per task: the granularity of threads and budget
+  int chunks_per_thread_per_wave = 4;  // a wave is this many chunks per thread; the time budget
                                        // and the progress report are checked between waves
   edr::CorrectionDef correction;
 };
 // trials = 100000 (the paper's Table 5 extents are compared at 1e5, docs/validation.md);
-// chunk_trials = 8192; chunks_per_thread_per_wave = 4; correction = edr::correction_defaults().
+// chunk_trials = 8192; chunks_per_thread_per_wave = 4; correction = edr::correction_defaults()
+// (CorrectionDef{}). The in-class values are these defaults, and mc_defaults() returns McDef{}.
 McDef mc_defaults();
 
 // One uncertain input as the trial loop applies it: absolute offsets (percentages resolved

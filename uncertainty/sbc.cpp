@@ -3,7 +3,7 @@
 #include <cassert>
 #include <cmath>
 
-#include "uncertainty/special_functions.h"
+#include "geom/special_functions.h"
 
 namespace crashfit::uncertainty {
 namespace {
@@ -49,7 +49,7 @@ CoverageBand coverage_band(double level, std::size_t draws, std::uint64_t replic
     return b;
   }
   // Φ⁻¹(0.995) = 2.5758: the normal approximation of the binomial's 99 % band.
-  const double half = normal_quantile(0.995) * std::sqrt(b.nominal * (1.0 - b.nominal) / static_cast<double>(replications));
+  const double half = geom::normal_quantile(0.995) * std::sqrt(b.nominal * (1.0 - b.nominal) / static_cast<double>(replications));
   b.lo = b.nominal - half;
   b.hi = b.nominal + half;
   return b;
@@ -71,7 +71,7 @@ SbcParameter sbc_statistics(std::vector<std::uint32_t> ranks, std::size_t draws,
     const double dev = static_cast<double>(o) - expected;
     p.chi_square += dev * dev / expected;
   }
-  p.p_value = p.ranks.empty() ? 0.0 : chi_square_sf(p.chi_square, static_cast<double>(bins - 1));
+  p.p_value = p.ranks.empty() ? 0.0 : geom::chi_square_sf(p.chi_square, static_cast<double>(bins - 1));
   p.coverage_50 = fraction_inside(p.ranks, coverage_cut(0.5, draws), draws);
   p.coverage_90 = fraction_inside(p.ranks, coverage_cut(0.9, draws), draws);
   p.band_50 = coverage_band(0.5, draws, p.ranks.size());

@@ -1,13 +1,13 @@
-// The special functions (uncertainty/special_functions.h) against exact identities and against
+// The special functions (geom/special_functions.h) against exact identities and against
 // values computed at 30 digits with mpmath 1.3 (gammainc, betainc, erfinv), and the χ² table's
 // critical values (19 degrees of freedom: 30.1435 at 5 %, 36.1909 at 1 %).
-#include "uncertainty/special_functions.h"
+#include "geom/special_functions.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-namespace crashfit::uncertainty {
+namespace crashfit::geom {
 namespace {
 
 // Relative error, for values that span many decades.
@@ -89,5 +89,15 @@ TEST(SpecialFunctions, BetaQuantileInvertsTheIncompleteBeta) {
   EXPECT_EQ(beta_quantile(1.0, 2.0, 2.0), 1.0);
 }
 
+// The χ² quantiles against their printed values (Abramowitz & Stegun, Table 26.8) and the closed
+// form of two degrees of freedom, Q = exp(−x/2), x = −2 ln p.
+TEST(SpecialFunctions, ChiSquareQuantiles) {
+  EXPECT_NEAR(chi_square_quantile(1, 1e-3), 10.828, 5e-4);
+  EXPECT_NEAR(chi_square_quantile(4, 1e-3), 18.467, 5e-4);
+  EXPECT_NEAR(chi_square_quantile(10, 1e-3), 29.588, 5e-4);
+  EXPECT_NEAR(chi_square_quantile(30, 0.05), 43.773, 5e-4);
+  EXPECT_NEAR(chi_square_quantile(2, 0.05), -2.0 * std::log(0.05), 1e-9);
+}
+
 }  // namespace
-}  // namespace crashfit::uncertainty
+}  // namespace crashfit::geom

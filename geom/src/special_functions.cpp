@@ -1,11 +1,12 @@
-#include "uncertainty/special_functions.h"
+#include "geom/special_functions.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-namespace crashfit::uncertainty {
+namespace crashfit::geom {
 namespace {
 
 constexpr double kEps = 1e-16;     // relative step at which a series or continued fraction stops
@@ -114,6 +115,18 @@ double chi_square_sf(double x, double k) {
   return regularized_gamma_q(0.5 * k, 0.5 * x);
 }
 
+double chi_square_quantile(int k, double p) {
+  assert(k >= 1 && p > 0.0 && p < 1.0);
+  // Q(k/2, x/2) falls from 1 at x = 0 to 0; bisect on a bracket grown until it holds p.
+  double lo = 0.0, hi = std::max(1.0, 2.0 * k);
+  while (regularized_gamma_q(0.5 * k, 0.5 * hi) > p) hi *= 2.0;
+  for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (regularized_gamma_q(0.5 * k, 0.5 * mid) > p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 double regularized_beta(double x, double a, double b) {
   assert(a > 0.0 && b > 0.0 && x >= 0.0 && x <= 1.0);
   if (x == 0.0) return 0.0;
@@ -134,4 +147,4 @@ double beta_quantile(double p, double a, double b) {
   return 0.5 * (lo + hi);
 }
 
-}  // namespace crashfit::uncertainty
+}  // namespace crashfit::geom
