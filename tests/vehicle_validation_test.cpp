@@ -6,59 +6,45 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <numbers>
 
+#include "tests/support/defaults.h"
 #include "tests/support/mirror.h"
+#include "tests/support/validation.h"
 #include "vehicle/inertia.h"
 
 namespace crashfit::vehicle {
 namespace {
 
 using scenario::Vec2;
-constexpr double kIn = 0.0254, kFt = 0.3048, kMph = 0.44704;
-const std::string kIptm = std::string(CRASHFIT_SOURCE_DIR) + "/scenarios/iptm-2018-test3.toml";
+constexpr double kIn = 0.0254, kFt = 0.3048;
 
-std::string iptm_text() {
-  std::ifstream f(kIptm);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using test::any_contains;
+using test::iptm;
+using test::refusal;
+using test::variant;
+using test::warnings;
 
-scenario::Scenario iptm() { return scenario::parse_scenario(iptm_text(), "iptm.toml"); }
-
-// The bundled scenario with one text replaced, parsed.
-scenario::Scenario variant(const std::string& from, const std::string& to) {
-  std::string text = iptm_text();
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return scenario::parse_scenario(text, "iptm.toml");
-}
-
-// The InputError of validate_scenario, or "" when it passes.
-std::string refusal(scenario::Scenario s) {
-  try {
-    validate_scenario(s);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-std::vector<std::string> warnings(scenario::Scenario s) {
-  validate_scenario(s);
-  std::vector<std::string> out;
-  for (const auto& w : s.warnings) out.push_back(format_location(w.where) + w.message);
-  return out;
-}
-
-bool any_contains(const std::vector<std::string>& v, const std::string& part) {
-  for (const auto& x : v) {
-    if (x.find(part) != std::string::npos) return true;
-  }
-  return false;
+TEST(ValidationDefaults, InClassValuesAreTheDocumentedDefaults) {
+  // validation.h documents each default beside the struct.
+  const ValidationDef in_class{}, fn = validation_defaults();
+  test::expect_default(in_class.on_body_tolerance_m, fn.on_body_tolerance_m, 0.01, "on_body_tolerance_m");
+  test::expect_default(in_class.centroid_outside_m, fn.centroid_outside_m, 0.05, "centroid_outside_m");
+  test::expect_default(in_class.centroid_depth_error, fn.centroid_depth_error, 0.9, "centroid_depth_error");
+  test::expect_default(in_class.centroid_depth_warning, fn.centroid_depth_warning, 0.5, "centroid_depth_warning");
+  test::expect_default(in_class.centroid_crush_margin_m, fn.centroid_crush_margin_m, 0.1, "centroid_crush_margin_m");
+  test::expect_default(in_class.max_length_m, fn.max_length_m, 60.0, "max_length_m");
+  test::expect_default(in_class.max_cg_height_m, fn.max_cg_height_m, 3.0, "max_cg_height_m");
+  test::expect_default(in_class.min_cg_height_warning_m, fn.min_cg_height_warning_m, 0.25, "min_cg_height_warning_m");
+  test::expect_default(in_class.inertia_ratio_warning, fn.inertia_ratio_warning, 2.0, "inertia_ratio_warning");
+  test::expect_default(in_class.min_areal_density_kgm2, fn.min_areal_density_kgm2, 40.0, "min_areal_density_kgm2");
+  test::expect_default(in_class.max_areal_density_kgm2, fn.max_areal_density_kgm2, 2000.0, "max_areal_density_kgm2");
+  test::expect_default(in_class.max_rest_distance_m, fn.max_rest_distance_m, 1000.0, "max_rest_distance_m");
+  test::expect_default(in_class.rest_deceleration_warning_mps2, fn.rest_deceleration_warning_mps2, 0.1 * 9.80665,
+                       "rest_deceleration_warning_mps2");
+  test::expect_default(in_class.rest_displacement_mismatch, fn.rest_displacement_mismatch, 0.1, "rest_displacement_mismatch");
+  test::expect_default(in_class.rest_rotation_mismatch_rad, fn.rest_rotation_mismatch_rad, 10.0 * (std::numbers::pi / 180.0),
+                       "rest_rotation_mismatch_rad");
 }
 
 TEST(Validation, TheBundledScenarioPassesWithoutWarnings) {
@@ -165,44 +151,6 @@ TEST(Validation, CentroidAgainstTheCrush) {
   EXPECT_TRUE(warnings(s).empty());
   s.impact->r_1P_m.y() = (34.0 - 16.5) * kIn - 0.11;
   EXPECT_TRUE(any_contains(warnings(s), "deeper than the crush measured there"));
-}
-
-TEST(Validation, AtRestContradictions) {
-  scenario::Scenario s = iptm();
-  s.impact->motion_1->v_W_mps = Vec2(0.01 * kMph, 0.0);
-  EXPECT_NE(refusal(s).find("impact.motion_1.speed: impact.at_rest = \"chevy\" says"), std::string::npos) << refusal(s);
-  s = iptm();
-  s.impact->at_rest.reset();
-  s.impact->motion_1->v_W_mps = Vec2(5.0 * kMph, 0.0);
-  EXPECT_EQ(refusal(s), "");  // moving, and not said to be at rest
-}
-
-// The Chevy at rest, the Buick at most 50 mph (the fit's bound): the Chevy leaves the impact at
-// most (1 + 0.15)·1703.3/2987.9·50 mph = 32.78 mph and stops within v²/(2·0.1 g) = 109.5 m.
-TEST(Validation, RestDistance) {
-  scenario::Scenario s = iptm();
-  s.evidence.rests[0].cg_displacement_m = 109.0;
-  EXPECT_TRUE(warnings(s).empty());
-  s.evidence.rests[0].cg_displacement_m = 110.0;
-  EXPECT_TRUE(any_contains(warnings(s), "(32.78 mph) at 0.1 g"));
-  s.evidence.rests[0].cg_displacement_m = 1000.0;
-  EXPECT_EQ(refusal(s), "");
-  s.evidence.rests[0].cg_displacement_m = 1000.5;
-  EXPECT_NE(refusal(s).find("(the input limit)"), std::string::npos);
-}
-
-// A Monte Carlo offset box reaching off the body warns: EDR A lies 16 in inside the left side
-// (y = -18 in, the side at -34 in), so ±16 in is within 1 cm and ±16.5 in is not.
-TEST(Validation, MonteCarloOffsetsOnTheBody) {
-  scenario::Scenario s = iptm();
-  for (auto& u : s.uncertainty->inputs) {
-    if (u.target == "vehicles.chevy.edrs.A.position") u.lo[1] = -16.0 * kIn, u.hi[1] = 16.0 * kIn;
-  }
-  EXPECT_TRUE(warnings(s).empty());
-  for (auto& u : s.uncertainty->inputs) {
-    if (u.target == "vehicles.chevy.edrs.A.position") u.lo[1] = -16.5 * kIn, u.hi[1] = 16.5 * kIn;
-  }
-  EXPECT_TRUE(any_contains(warnings(s), "take EDR \"A\" up to 0.5 in outside vehicle \"chevy\""));
 }
 
 }  // namespace

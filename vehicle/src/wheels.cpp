@@ -14,13 +14,12 @@ WheelLayout wheel_layout(double mass_kg, double wheelbase_m, double cg_to_front_
   assert(cg_to_front_axle_m > 0.0 && cg_to_front_axle_m < wheelbase_m);
   assert(track_front_m > 0.0 && track_rear_m > 0.0);
   assert(std::isnan(cg_height_m) || cg_height_m > 0.0);
-  WheelLayout w;
-  w.mass_kg = mass_kg;
-  w.wheelbase_m = wheelbase_m;
-  w.cg_to_front_axle_m = cg_to_front_axle_m;
-  w.track_front_m = track_front_m;
-  w.track_rear_m = track_rear_m;
-  w.cg_height_m = cg_height_m;
+  WheelLayout w{.mass_kg = mass_kg,
+                .wheelbase_m = wheelbase_m,
+                .cg_to_front_axle_m = cg_to_front_axle_m,
+                .track_front_m = track_front_m,
+                .track_rear_m = track_rear_m,
+                .cg_height_m = cg_height_m};
   const double a = cg_to_front_axle_m, b = wheelbase_m - cg_to_front_axle_m;
   w.r_BT_m[FL] = Vec2(a, -0.5 * track_front_m);
   w.r_BT_m[FR] = Vec2(a, 0.5 * track_front_m);

@@ -10,26 +10,29 @@
 // of length and width with the front bumper at front_bumper_to_cg). Without width or the bumper
 // position the checks use what is known: the bumpers lie beyond the axles, so the body spans at
 // most x = a − length to x = length − wheelbase + a (a = cg_to_front_axle).
+#include <numbers>
+
+#include "geom/frames.h"
 #include "scenario/scenario.h"
 
 namespace crashfit::vehicle {
 
 struct ValidationDef {
-  double on_body_tolerance_m = 0.0;          // how far outside the body a point "on" it may lie
-  double centroid_outside_m = 0.0;           // an impulse centroid this far outside its own body is refused
-  double centroid_depth_error = 0.0;         // ... and one this deep inside (a fraction of the body's inradius)
-  double centroid_depth_warning = 0.0;       // warn beyond this fraction without crush data
-  double centroid_crush_margin_m = 0.0;      // warn when deeper than the deepest crush there by more
-  double max_length_m = 0.0;                 // a longer vehicle is refused
-  double max_cg_height_m = 0.0;              // a higher CG is refused (also one at or above the width)
-  double min_cg_height_warning_m = 0.0;      // warn below
-  double inertia_ratio_warning = 0.0;        // warn when I differs from MacInnis's estimate by more than this factor
-  double min_areal_density_kgm2 = 0.0;       // warn when mass/(length·width) lies outside these
-  double max_areal_density_kgm2 = 0.0;
-  double max_rest_distance_m = 0.0;          // refuse a rest farther from the impact position
-  double rest_deceleration_warning_mps2 = 0.0;  // warn when a rest lies beyond v²/(2a) of the fastest post-impact speed
-  double rest_displacement_mismatch = 0.0;   // warn when position and cg_displacement disagree by more (fraction, at least 0.5 m)
-  double rest_rotation_mismatch_rad = 0.0;   // warn when heading, rotation and total_rotation disagree by more
+  double on_body_tolerance_m = 0.01;         // how far outside the body a point "on" it may lie
+  double centroid_outside_m = 0.05;          // an impulse centroid this far outside its own body is refused
+  double centroid_depth_error = 0.9;         // ... and one this deep inside (a fraction of the body's inradius)
+  double centroid_depth_warning = 0.5;       // warn beyond this fraction without crush data
+  double centroid_crush_margin_m = 0.1;      // warn when deeper than the deepest crush there by more
+  double max_length_m = 60.0;                // a longer vehicle is refused
+  double max_cg_height_m = 3.0;              // a higher CG is refused (also one at or above the width)
+  double min_cg_height_warning_m = 0.25;     // warn below
+  double inertia_ratio_warning = 2.0;        // warn when I differs from MacInnis's estimate by more than this factor
+  double min_areal_density_kgm2 = 40.0;      // warn when mass/(length·width) lies outside these
+  double max_areal_density_kgm2 = 2000.0;
+  double max_rest_distance_m = 1000.0;       // refuse a rest farther from the impact position
+  double rest_deceleration_warning_mps2 = 0.1 * geom::kStandardGravity_mps2;  // warn when a rest lies beyond v²/(2a) of the fastest post-impact speed
+  double rest_displacement_mismatch = 0.1;   // warn when position and cg_displacement disagree by more (fraction, at least 0.5 m)
+  double rest_rotation_mismatch_rad = 10.0 * (std::numbers::pi / 180.0);  // warn when heading, rotation and total_rotation disagree by more
 };
 // on_body_tolerance_m = 0.01 m: the rounding of the figures a file gives (7.8 ft is 7.75 to 7.85 ft).
 // centroid_outside_m = 0.05 m: the impulse acts on the body's surface or within its crush, and the
@@ -56,6 +59,7 @@ struct ValidationDef {
 //   more than this (free rolling in a straight line, 0.01-0.02 g, is the exception a warning allows).
 // rest_displacement_mismatch = 0.1 (and at least 0.5 m); rest_rotation_mismatch_rad = 10 deg:
 //   the same rest measured two ways.
+// validation_defaults() returns ValidationDef{}.
 ValidationDef validation_defaults();
 
 // Resolves the impulse centroids that come from crush profiles (resolve_impulse_centroids) and
