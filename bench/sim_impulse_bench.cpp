@@ -9,25 +9,15 @@
 #include <numbers>
 
 #include "edr/correction.h"
+#include "geom/frames.h"
 #include "sim/impulse.h"
 
+namespace crashfit::sim {
 namespace {
-
-using crashfit::sim::BodyType;
-using crashfit::sim::ImpactDef;
-using crashfit::sim::ImpactInput;
-using crashfit::sim::ImpactModel;
-using crashfit::sim::Mat2;
-using crashfit::sim::Vec2;
 
 constexpr double kFt = 0.3048, kIn = 0.0254, kMph = 0.44704, kLbf = 4.4482216152605, kG = 9.80665,
                  kSlug = 14.593902937, kDeg = std::numbers::pi / 180.0;
 constexpr double kNoCap = std::numeric_limits<double>::infinity();
-
-Vec2 rot(double psi, const Vec2& v) {
-  const double c = std::cos(psi), s = std::sin(psi);
-  return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
-}
 
 // The Chevy (body 1) at rest, struck by the Buick (body 2) at 27 mph; see the IPTM test.
 ImpactInput iptm_input() {
@@ -37,7 +27,7 @@ ImpactInput iptm_input() {
   const double psi2 = -90 * kDeg;
   in.state_1 = {Vec2::Zero(), 0.0, Vec2::Zero(), 0.0};
   in.contact.p_W_m = Vec2(-8.2 * kFt, 1.46 * kFt);
-  in.state_2 = {in.contact.p_W_m - rot(psi2, Vec2(84.56 * kIn, 1.3 * kFt)), psi2, rot(psi2, Vec2(27 * kMph, 0)), 0.0};
+  in.state_2 = {in.contact.p_W_m - geom::to_W(psi2, Vec2(84.56 * kIn, 1.3 * kFt)), psi2, geom::to_W(psi2, Vec2(27 * kMph, 0)), 0.0};
   in.contact.n_W = Vec2(0, -1);
   return in;
 }
@@ -111,3 +101,4 @@ void BM_EdrCorrect(benchmark::State& state) {
 BENCHMARK(BM_EdrCorrect);
 
 }  // namespace
+}  // namespace crashfit::sim

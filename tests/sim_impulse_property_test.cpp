@@ -28,6 +28,8 @@
 
 #include "edr/correction.h"
 #include "sim/impulse.h"
+#include "geom/frames.h"
+#include "tests/support/impulse_cases.h"
 #include "tests/support/property.h"
 
 namespace crashfit::sim {
@@ -42,6 +44,9 @@ using test_support::draw_log;
 using test_support::expect_share;
 using test_support::Share;
 using test_support::Worst;
+using geom::cross;
+using geom::omega_cross;  // eq. (63)
+using impulse_cases::model_name;
 // The end points of a closed range come up often: they are where models change behaviour.
 double draw_with_ends(double lo, double hi) {
   switch (*rc::gen::inRange(0, 8)) {
@@ -51,22 +56,6 @@ double draw_with_ends(double lo, double hi) {
   }
 }
 
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-Vec2 omega_cross(double w, const Vec2& r) { return w * Vec2(-r.y(), r.x()); }  // eq. (63)
-Vec2 rot(double psi, const Vec2& v) {
-  const double c = std::cos(psi), s = std::sin(psi);
-  return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
-}
-Vec2 to_body(double psi, const Vec2& v) { return rot(-psi, v); }
-
-const char* model_name(ImpactModel m) {
-  switch (m) {
-    case ImpactModel::GivenRatio: return "given ratio";
-    case ImpactModel::FullImpact: return "full impact";
-    case ImpactModel::Isotropic: return "isotropic";
-  }
-  return "?";
-}
 
 struct Case {
   ImpactInput in;
@@ -133,6 +122,24 @@ ImpactResult solve_tagged(const Case& c) {
   return r;
 }
 
+// The solved cases (status Ok).
+bool solved(const Case&, const ImpactResult& r) { return r.status == ImpactStatus::Ok; }
+
+// Runs a property over 10000 drawn cases: each is solved (solve_tagged), counted in `share` as
+// reaching the checks when reached(case, result), and then checked by check(case, result).
+template <class Reached, class Check>
+void check_reached(Share& share, Reached reached, Check check) {
+  check_property(
+      [&] {
+        const Case c = draw_case();
+        const ImpactResult r = solve_tagged(c);
+        const bool reach = reached(c, r);
+        share.see(reach);
+        if (reach) check(c, r);
+      },
+      10000);
+}
+
 // Linear momentum of the two vehicles, and the angular momentum of each body about the impact
 // point P, are unchanged: the impulse pair is equal and opposite and acts at P, so it has no
 // moment about P (eqs. 57, 61). The latter holds for a body hit by a fixed obstacle too.
@@ -140,33 +147,27 @@ TEST(ImpulseProperty, MomentumIsConserved) {
   Worst linear{"linear momentum, relative to sum |m v| + |P|", 1e-12};
   Worst angular{"angular momentum about P, relative", 1e-12};
   Share ok{"momentum: Ok cases (design: all)", 0.5};
-  check_property(
-      [&] {
-        const Case c = draw_case();
-        const ImpactResult r = solve_tagged(c);
-        ok.see(r.status == ImpactStatus::Ok);
-        if (r.status != ImpactStatus::Ok) return;
-        const auto& in = c.in;
-        const double m1 = in.body_1.mass_kg, I1 = in.body_1.yaw_inertia_kgm2;
-        const Vec2 dp1 = m1 * (r.body_1.v_W_post_mps - in.state_1.v_W_mps);
-        const Vec2 d1 = in.state_1.r_W_m - in.contact.p_W_m;
-        const double dL1 = I1 * (r.body_1.yaw_rate_post_radps - in.state_1.yaw_rate_radps) + cross(d1, dp1);
-        const double L1_scale = std::abs(I1 * in.state_1.yaw_rate_radps) + d1.norm() * (m1 * in.state_1.v_W_mps.norm() + r.impulse_W_ns.norm());
-        angular.see(std::abs(dL1) / L1_scale);
-        RC_ASSERT(std::abs(dL1) <= 1e-12 * L1_scale);  // measured 1.9e-16
-        if (c.obstacle) return;
-        const double m2 = in.body_2.mass_kg, I2 = in.body_2.yaw_inertia_kgm2;
-        const Vec2 dp2 = m2 * (r.body_2.v_W_post_mps - in.state_2.v_W_mps);
-        const double p_scale = m1 * in.state_1.v_W_mps.norm() + m2 * in.state_2.v_W_mps.norm() + r.impulse_W_ns.norm();
-        linear.see((dp1 + dp2).norm() / p_scale);
-        RC_ASSERT((dp1 + dp2).norm() <= 1e-12 * p_scale);  // measured 1.3e-16
-        const Vec2 d2 = in.state_2.r_W_m - in.contact.p_W_m;
-        const double dL2 = I2 * (r.body_2.yaw_rate_post_radps - in.state_2.yaw_rate_radps) + cross(d2, dp2);
-        const double L2_scale = std::abs(I2 * in.state_2.yaw_rate_radps) + d2.norm() * (m2 * in.state_2.v_W_mps.norm() + r.impulse_W_ns.norm());
-        angular.see(std::abs(dL2) / L2_scale);
-        RC_ASSERT(std::abs(dL2) <= 1e-12 * L2_scale);  // measured 1.9e-16
-      },
-      10000);
+  check_reached(ok, solved, [&](const Case& c, const ImpactResult& r) {
+    const auto& in = c.in;
+    const double m1 = in.body_1.mass_kg, I1 = in.body_1.yaw_inertia_kgm2;
+    const Vec2 dp1 = m1 * (r.body_1.v_W_post_mps - in.state_1.v_W_mps);
+    const Vec2 d1 = in.state_1.r_W_m - in.contact.p_W_m;
+    const double dL1 = I1 * (r.body_1.yaw_rate_post_radps - in.state_1.yaw_rate_radps) + cross(d1, dp1);
+    const double L1_scale = std::abs(I1 * in.state_1.yaw_rate_radps) + d1.norm() * (m1 * in.state_1.v_W_mps.norm() + r.impulse_W_ns.norm());
+    angular.see(std::abs(dL1) / L1_scale);
+    RC_ASSERT(std::abs(dL1) <= 1e-12 * L1_scale);  // measured 1.9e-16
+    if (c.obstacle) return;
+    const double m2 = in.body_2.mass_kg, I2 = in.body_2.yaw_inertia_kgm2;
+    const Vec2 dp2 = m2 * (r.body_2.v_W_post_mps - in.state_2.v_W_mps);
+    const double p_scale = m1 * in.state_1.v_W_mps.norm() + m2 * in.state_2.v_W_mps.norm() + r.impulse_W_ns.norm();
+    linear.see((dp1 + dp2).norm() / p_scale);
+    RC_ASSERT((dp1 + dp2).norm() <= 1e-12 * p_scale);  // measured 1.3e-16
+    const Vec2 d2 = in.state_2.r_W_m - in.contact.p_W_m;
+    const double dL2 = I2 * (r.body_2.yaw_rate_post_radps - in.state_2.yaw_rate_radps) + cross(d2, dp2);
+    const double L2_scale = std::abs(I2 * in.state_2.yaw_rate_radps) + d2.norm() * (m2 * in.state_2.v_W_mps.norm() + r.impulse_W_ns.norm());
+    angular.see(std::abs(dL2) / L2_scale);
+    RC_ASSERT(std::abs(dL2) <= 1e-12 * L2_scale);  // measured 1.9e-16
+  });
   expect_share(ok);  // measured 0.790
 }
 
@@ -183,23 +184,17 @@ TEST(ImpulseProperty, NoEnergyIsGainedWhenOk) {
   Worst gain{"energy gained, relative to KE before", 1e-12};
   Worst books{"energy_lost_J vs KE difference, relative", 1e-9};
   Share ok{"energy: Ok cases (design: all)", 0.5};
-  check_property(
-      [&] {
-        const Case c = draw_case();
-        const ImpactResult r = solve_tagged(c);
-        ok.see(r.status == ImpactStatus::Ok);
-        if (r.status != ImpactStatus::Ok) return;
-        const double before = kinetic_energy(c.in.body_1, c.in.state_1.v_W_mps, c.in.state_1.yaw_rate_radps) +
-                              kinetic_energy(c.in.body_2, c.in.state_2.v_W_mps, c.in.state_2.yaw_rate_radps);
-        const double after = kinetic_energy(c.in.body_1, r.body_1.v_W_post_mps, r.body_1.yaw_rate_post_radps) +
-                             kinetic_energy(c.in.body_2, r.body_2.v_W_post_mps, r.body_2.yaw_rate_post_radps);
-        gain.see(std::max(0.0, after - before) / before);
-        RC_ASSERT(after <= before * (1.0 + 1e-12));  // measured 2.0e-14 (rounding)
-        books.see(std::abs(r.energy_lost_J - (before - after)) / before);
-        RC_ASSERT(std::abs(r.energy_lost_J - (before - after)) <= 1e-9 * before);  // measured 5.9e-14
-        RC_ASSERT(std::abs(r.body_1.energy_J + r.body_2.energy_J - r.energy_lost_J) <= 1e-12 * before);
-      },
-      10000);
+  check_reached(ok, solved, [&](const Case& c, const ImpactResult& r) {
+    const double before = kinetic_energy(c.in.body_1, c.in.state_1.v_W_mps, c.in.state_1.yaw_rate_radps) +
+                          kinetic_energy(c.in.body_2, c.in.state_2.v_W_mps, c.in.state_2.yaw_rate_radps);
+    const double after = kinetic_energy(c.in.body_1, r.body_1.v_W_post_mps, r.body_1.yaw_rate_post_radps) +
+                         kinetic_energy(c.in.body_2, r.body_2.v_W_post_mps, r.body_2.yaw_rate_post_radps);
+    gain.see(std::max(0.0, after - before) / before);
+    RC_ASSERT(after <= before * (1.0 + 1e-12));  // measured 2.0e-14 (rounding)
+    books.see(std::abs(r.energy_lost_J - (before - after)) / before);
+    RC_ASSERT(std::abs(r.energy_lost_J - (before - after)) <= 1e-9 * before);  // measured 5.9e-14
+    RC_ASSERT(std::abs(r.body_1.energy_J + r.body_2.energy_J - r.energy_lost_J) <= 1e-12 * before);
+  });
   expect_share(ok);  // measured 0.790
 }
 
@@ -209,26 +204,20 @@ TEST(ImpulseProperty, NoEnergyIsGainedWhenOk) {
 TEST(ImpulseProperty, RestitutionIsMet) {
   Worst err{"restitution residual, relative to |v_rel,i|", 1e-10};
   Share ok{"restitution: Ok cases (design: all)", 0.5};
-  check_property(
-      [&] {
-        const Case c = draw_case();
-        const ImpactResult r = solve_tagged(c);
-        ok.see(r.status == ImpactStatus::Ok);
-        if (r.status != ImpactStatus::Ok) return;
-        const Vec2& p = c.in.contact.p_W_m;
-        const Vec2& n = c.in.contact.n_W;
-        const Vec2 v_rel_i = point_velocity(c.in.state_1, c.in.state_1.v_W_mps, c.in.state_1.yaw_rate_radps, p) -
-                             point_velocity(c.in.state_2, c.in.state_2.v_W_mps, c.in.state_2.yaw_rate_radps, p);
-        const Vec2 v_rel_f = point_velocity(c.in.state_1, r.body_1.v_W_post_mps, r.body_1.yaw_rate_post_radps, p) -
-                             point_velocity(c.in.state_2, r.body_2.v_W_post_mps, r.body_2.yaw_rate_post_radps, p);
-        const double e = c.def.restitution;
-        const double residual = c.def.model == ImpactModel::Isotropic ? (v_rel_f + e * v_rel_i).norm()
-                                                                      : std::abs(v_rel_f.dot(n) + e * v_rel_i.dot(n));
-        err.see(residual / v_rel_i.norm());
-        RC_ASSERT(residual <= 1e-10 * v_rel_i.norm());  // measured 9.8e-14
-        RC_ASSERT(std::abs(r.separation_n_mps - v_rel_f.dot(n)) <= 1e-10 * v_rel_i.norm());
-      },
-      10000);
+  check_reached(ok, solved, [&](const Case& c, const ImpactResult& r) {
+    const Vec2& p = c.in.contact.p_W_m;
+    const Vec2& n = c.in.contact.n_W;
+    const Vec2 v_rel_i = point_velocity(c.in.state_1, c.in.state_1.v_W_mps, c.in.state_1.yaw_rate_radps, p) -
+                         point_velocity(c.in.state_2, c.in.state_2.v_W_mps, c.in.state_2.yaw_rate_radps, p);
+    const Vec2 v_rel_f = point_velocity(c.in.state_1, r.body_1.v_W_post_mps, r.body_1.yaw_rate_post_radps, p) -
+                         point_velocity(c.in.state_2, r.body_2.v_W_post_mps, r.body_2.yaw_rate_post_radps, p);
+    const double e = c.def.restitution;
+    const double residual = c.def.model == ImpactModel::Isotropic ? (v_rel_f + e * v_rel_i).norm()
+                                                                  : std::abs(v_rel_f.dot(n) + e * v_rel_i.dot(n));
+    err.see(residual / v_rel_i.norm());
+    RC_ASSERT(residual <= 1e-10 * v_rel_i.norm());  // measured 9.8e-14
+    RC_ASSERT(std::abs(r.separation_n_mps - v_rel_f.dot(n)) <= 1e-10 * v_rel_i.norm());
+  });
   expect_share(ok);  // measured 0.790
 }
 
@@ -239,29 +228,26 @@ TEST(ImpulseProperty, FrictionCapHolds) {
   Worst over{"|P_t| above mu_cap P_n, relative to P_n", 1e-12};
   Worst slip{"full impact: tangential separation / |v_rel,i|", 1e-10};
   Share ok{"friction: Ok cases of ratio and full (design: 2/3)", 1.0 / 3.0};
-  check_property(
-      [&] {
-        const Case c = draw_case();
-        const ImpactResult r = solve_tagged(c);
-        ok.see(r.status == ImpactStatus::Ok && c.def.model != ImpactModel::Isotropic);
-        if (r.status != ImpactStatus::Ok || c.def.model == ImpactModel::Isotropic) return;
-        const double cap = c.def.friction_cap;
-        RC_ASSERT(r.impulse_n_ns > 0.0);
-        // P_t is the projection P·t, so it carries rounding of order 1e-16·|P| even on a cap of 0.
-        const double excess = std::abs(r.impulse_t_ns) - cap * r.impulse_n_ns;
-        over.see(std::max(0.0, excess) / r.impulse_n_ns);
-        RC_ASSERT(excess <= 1e-12 * r.impulse_n_ns);  // measured 6.5e-16
-        if (r.sliding) {
-          RC_ASSERT(std::abs(std::abs(r.impulse_t_ns) - cap * r.impulse_n_ns) <= 1e-12 * r.impulse_n_ns);
-        } else if (c.def.model == ImpactModel::FullImpact) {
-          const double v_scale = std::hypot(r.closing_n_mps, r.closing_t_mps);
-          slip.see(std::abs(r.separation_t_mps) / v_scale);
-          RC_ASSERT(std::abs(r.separation_t_mps) <= 1e-10 * v_scale);  // measured 2.0e-14
-        } else {
-          RC_ASSERT(std::abs(r.impulse_ratio - c.def.impulse_ratio) <= 1e-12);
-        }
-      },
-      10000);
+  const auto solved_with_friction = [](const Case& c, const ImpactResult& r) {
+    return r.status == ImpactStatus::Ok && c.def.model != ImpactModel::Isotropic;
+  };
+  check_reached(ok, solved_with_friction, [&](const Case& c, const ImpactResult& r) {
+    const double cap = c.def.friction_cap;
+    RC_ASSERT(r.impulse_n_ns > 0.0);
+    // P_t is the projection P·t, so it carries rounding of order 1e-16·|P| even on a cap of 0.
+    const double excess = std::abs(r.impulse_t_ns) - cap * r.impulse_n_ns;
+    over.see(std::max(0.0, excess) / r.impulse_n_ns);
+    RC_ASSERT(excess <= 1e-12 * r.impulse_n_ns);  // measured 6.5e-16
+    if (r.sliding) {
+      RC_ASSERT(std::abs(std::abs(r.impulse_t_ns) - cap * r.impulse_n_ns) <= 1e-12 * r.impulse_n_ns);
+    } else if (c.def.model == ImpactModel::FullImpact) {
+      const double v_scale = std::hypot(r.closing_n_mps, r.closing_t_mps);
+      slip.see(std::abs(r.separation_t_mps) / v_scale);
+      RC_ASSERT(std::abs(r.separation_t_mps) <= 1e-10 * v_scale);  // measured 2.0e-14
+    } else {
+      RC_ASSERT(std::abs(r.impulse_ratio - c.def.impulse_ratio) <= 1e-12);
+    }
+  });
   expect_share(ok);  // measured 0.505
 }
 
@@ -289,8 +275,8 @@ TEST(ImpulseProperty, EdrRoundTripCloses) {
         if (r.status != ImpactStatus::Ok || c.obstacle) return;
         const double psi1 = c.in.state_1.heading_rad, psi2 = c.in.state_2.heading_rad;
         edr::CorrectionInput ci;
-        ci.body_1 = {c.in.body_1.mass_kg, c.in.body_1.yaw_inertia_kgm2, to_body(psi1, c.in.contact.p_W_m - c.in.state_1.r_W_m)};
-        ci.body_2 = {c.in.body_2.mass_kg, c.in.body_2.yaw_inertia_kgm2, to_body(psi2, c.in.contact.p_W_m - c.in.state_2.r_W_m)};
+        ci.body_1 = {c.in.body_1.mass_kg, c.in.body_1.yaw_inertia_kgm2, geom::to_B(psi1, c.in.contact.p_W_m - c.in.state_1.r_W_m)};
+        ci.body_2 = {c.in.body_2.mass_kg, c.in.body_2.yaw_inertia_kgm2, geom::to_B(psi2, c.in.contact.p_W_m - c.in.state_2.r_W_m)};
         ci.heading_2_in_1_rad = psi2 - psi1;
         ci.restitution = c.def.restitution;
         ci.r_BA_m = Vec2(draw(-3, 3), draw(-1.2, 1.2));
