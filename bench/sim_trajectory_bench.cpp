@@ -175,17 +175,22 @@ const Calibration& calibration() {
   return c;
 }
 
-void BM_Cvode_SpinOutToRest(benchmark::State& state) {
-  const Calibration& c = calibration();
-  const TrajectoryModel m = spin_model();
-  const TrajectoryState y0 = spin_state();
+// The trajectory from y0 to rest once per iteration of `state`; the RHS evaluations of a run.
+long cvode_to_rest(benchmark::State& state, const TrajectoryModel& m, const TrajectoryState& y0) {
   long rhs = 0;
   for (auto _ : state) {
     TrajectoryResult r = sim::simulate_trajectory(m, y0);
     rhs = r.rhs_evaluations;
     benchmark::DoNotOptimize(r);
   }
-  state.counters["rhs"] = static_cast<double>(rhs);
+  return rhs;
+}
+
+void BM_Cvode_SpinOutToRest(benchmark::State& state) {
+  const Calibration& c = calibration();
+  const TrajectoryModel m = spin_model();
+  const TrajectoryState y0 = spin_state();
+  state.counters["rhs"] = static_cast<double>(cvode_to_rest(state, m, y0));
   state.counters["err_m"] = c.cvode_err_m;
 }
 BENCHMARK(BM_Cvode_SpinOutToRest)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
@@ -195,13 +200,7 @@ void BM_Cvode_SpinOutToRest_NoSamples(benchmark::State& state) {
   TrajectoryModel m = spin_model();
   m.def.output_interval_s = m.def.t_max_s;
   const TrajectoryState y0 = spin_state();
-  long rhs = 0;
-  for (auto _ : state) {
-    TrajectoryResult r = sim::simulate_trajectory(m, y0);
-    rhs = r.rhs_evaluations;
-    benchmark::DoNotOptimize(r);
-  }
-  state.counters["rhs"] = static_cast<double>(rhs);
+  state.counters["rhs"] = static_cast<double>(cvode_to_rest(state, m, y0));
 }
 BENCHMARK(BM_Cvode_SpinOutToRest_NoSamples)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
@@ -211,13 +210,7 @@ void BM_Cvode_SpinOutToRest_1mm(benchmark::State& state) {
   const Calibration& c = calibration();
   const TrajectoryModel m = with_tolerance(c.rtol_1mm);
   const TrajectoryState y0 = spin_state();
-  long rhs = 0;
-  for (auto _ : state) {
-    TrajectoryResult r = sim::simulate_trajectory(m, y0);
-    rhs = r.rhs_evaluations;
-    benchmark::DoNotOptimize(r);
-  }
-  state.counters["rhs"] = static_cast<double>(rhs);
+  state.counters["rhs"] = static_cast<double>(cvode_to_rest(state, m, y0));
   state.counters["rtol"] = c.rtol_1mm;
   state.counters["err_m"] = c.cvode_1mm_err;
 }

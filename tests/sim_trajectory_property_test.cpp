@@ -31,20 +31,12 @@
 
 #include "sim/trajectory.h"
 #include "tests/support/property.h"
+#include "tests/support/trajectory_cars.h"
 
 namespace crashfit::sim {
 namespace {
 
-using tire::WheelMode;
-using tire::WheelParams;
-using vehicle::FL;
-using vehicle::FR;
-using vehicle::RL;
-using vehicle::RR;
-
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
-
+using namespace test::trajectory_cars;
 using test_support::check_property;
 using test_support::draw;
 using test_support::expect_share;
@@ -104,80 +96,86 @@ Case draw_case() {
   return c;
 }
 
-double kinetic_energy(const TrajectoryModel& m, const PathSample& p) {
-  return 0.5 * m.mass_kg * p.v_W_mps.squaredNorm() + 0.5 * m.yaw_inertia_kgm2 * p.yaw_rate_radps * p.yaw_rate_radps;
+// Simulates a drawn case's vehicle from a state and tags the case with its status.
+TrajectoryResult simulate_tagged(const TrajectoryModel& m, const TrajectoryState& initial) {
+  const TrajectoryResult r = simulate_trajectory(m, initial);
+  RC_TAG(status_name(r.status));
+  return r;
+}
+
+// Runs a property over `cases` drawn cases: check(case, result) on each, simulated from its initial
+// state (simulate_tagged).
+template <class Check>
+void check_simulated(int cases, Check check) {
+  check_property(
+      [&] {
+    const Case c = draw_case();
+    const TrajectoryResult r = simulate_tagged(c.model, c.initial);
+    check(c, r);
+      },
+      cases);
 }
 
 TEST(TrajectoryProperty, EnergyNeverIncreases) {
   Worst rise{"largest rise between samples, relative to KE(0)", 1e-7};
   Share moving{"energy: cases that start moving (design: all)", 0.5};
-  check_property(
-      [&] {
-        const Case c = draw_case();
-        const TrajectoryResult r = simulate_trajectory(c.model, c.initial);
-        RC_TAG(status_name(r.status));
-        // A solver failure is a status with CVODE's own flag and message (the contract of
-        // simulate_trajectory); the path integrated up to it must still lose energy. Seen: with both
-        // rear wheels gone the vehicle creeps on its front wheels until the step budget
-        // (TrajectoryDef::max_steps) runs out (CV_TOO_MUCH_WORK).
-        RC_ASSERT(r.status != TrajectoryStatus::InvalidInput);
-        if (r.status == TrajectoryStatus::SolverFailure) RC_ASSERT(!r.cvode_flag_name.empty() && !r.message.empty());
-        const double e0 = kinetic_energy(c.model, r.path.front());
-        moving.see(e0 > 0.0);
-        if (e0 == 0.0) return;
-        for (std::size_t i = 1; i < r.path.size(); ++i) {
-          const double up = kinetic_energy(c.model, r.path[i]) - kinetic_energy(c.model, r.path[i - 1]);
-          rise.see(up / e0);
-          RC_ASSERT(up <= 1e-7 * e0);  // measured 0
-        }
-        RC_ASSERT(kinetic_energy(c.model, r.end) <= e0 * (1.0 + 1e-7));
-      },
-      200);
+  check_simulated(200, [&](const Case& c, const TrajectoryResult& r) {
+    // A solver failure is a status with CVODE's own flag and message (the contract of
+    // simulate_trajectory); the path integrated up to it must still lose energy. Seen: with both
+    // rear wheels gone the vehicle creeps on its front wheels until the step budget
+    // (TrajectoryDef::max_steps) runs out (CV_TOO_MUCH_WORK).
+    RC_ASSERT(r.status != TrajectoryStatus::InvalidInput);
+    if (r.status == TrajectoryStatus::SolverFailure) RC_ASSERT(!r.cvode_flag_name.empty() && !r.message.empty());
+    const double e0 = kinetic_energy(c.model, r.path.front());
+    moving.see(e0 > 0.0);
+    if (e0 == 0.0) return;
+    for (std::size_t i = 1; i < r.path.size(); ++i) {
+      const double up = kinetic_energy(c.model, r.path[i]) - kinetic_energy(c.model, r.path[i - 1]);
+      rise.see(up / e0);
+      RC_ASSERT(up <= 1e-7 * e0);  // measured 0
+    }
+    RC_ASSERT(kinetic_energy(c.model, r.end) <= e0 * (1.0 + 1e-7));
+  });
   expect_share(moving);  // measured 1.000
 }
 
 TEST(TrajectoryProperty, MirrorImageRunsTheMirrorImagePath) {
   Worst pose{"pose difference / (s + 1 m |rotation|)", 1e-5};
   Share compared{"mirror: pairs that both come to rest (design: all)", 0.5};
-  check_property(
-      [&] {
-        const Case c = draw_case();
-        TrajectoryModel mm = c.model;
-        const auto& w = c.model.wheel_params;
-        mm.wheel_params = {w[FR], w[FL], w[RR], w[RL]};
-        for (auto& s : mm.wheel_params) s.steer_rad = -s.steer_rad;
-        for (auto& z : mm.road.zones) {
-          for (auto& p : z.polygon_W_m) p.y() = -p.y();
-        }
-        TrajectoryState y0m = c.initial;
-        for (int i : {kStateY, kStateHeading, kStateVY, kStateYawRate}) y0m[i] = -y0m[i];
-        const TrajectoryResult r = simulate_trajectory(c.model, c.initial);
-        const TrajectoryResult rm = simulate_trajectory(mm, y0m);
-        RC_TAG(status_name(r.status));
-        // A run cut off by the time limit or the step budget ends at an arbitrary point of a slow
-        // motion, where the integrator's noise decides which of the two limits comes first; only
-        // motions to rest are compared (the case counts show how many were not).
-        compared.see(r.status == TrajectoryStatus::AtRest && rm.status == TrajectoryStatus::AtRest);
-        if (r.status != TrajectoryStatus::AtRest || rm.status != TrajectoryStatus::AtRest) {
-          RC_TAG("not compared: did not come to rest");
-          return;
-        }
-        // The rest time may fall on either side of an output time, so the paths may differ by one
-        // sample at the end.
-        const std::size_t n = std::min(r.path.size(), rm.path.size());
-        RC_ASSERT(std::max(r.path.size(), rm.path.size()) - n <= 1);
-        double worst = 0.0;
-        for (std::size_t i = 0; i < n; ++i) {
-          worst = std::max({worst, std::abs(r.path[i].r_W_m.x() - rm.path[i].r_W_m.x()),
-                            std::abs(r.path[i].r_W_m.y() + rm.path[i].r_W_m.y()),
-                            std::abs(r.path[i].heading_rad + rm.path[i].heading_rad)});
-        }
-        const double scale = 1.0 + r.path_length_m + 1.0 * std::abs(r.total_rotation_rad);
-        pose.see(worst / scale);
-        RC_ASSERT(worst <= 1e-5 * scale);  // measured 1.9e-6
-        RC_ASSERT(r.zone_crossings == rm.zone_crossings);
-      },
-      100);
+  check_simulated(100, [&](const Case& c, const TrajectoryResult& r) {
+    TrajectoryModel mm = c.model;
+    const auto& w = c.model.wheel_params;
+    mm.wheel_params = {w[FR], w[FL], w[RR], w[RL]};
+    for (auto& s : mm.wheel_params) s.steer_rad = -s.steer_rad;
+    for (auto& z : mm.road.zones) {
+      for (auto& p : z.polygon_W_m) p.y() = -p.y();
+    }
+    TrajectoryState y0m = c.initial;
+    for (int i : {kStateY, kStateHeading, kStateVY, kStateYawRate}) y0m[i] = -y0m[i];
+    const TrajectoryResult rm = simulate_trajectory(mm, y0m);
+    // A run cut off by the time limit or the step budget ends at an arbitrary point of a slow
+    // motion, where the integrator's noise decides which of the two limits comes first; only
+    // motions to rest are compared (the case counts show how many were not).
+    compared.see(r.status == TrajectoryStatus::AtRest && rm.status == TrajectoryStatus::AtRest);
+    if (r.status != TrajectoryStatus::AtRest || rm.status != TrajectoryStatus::AtRest) {
+      RC_TAG("not compared: did not come to rest");
+      return;
+    }
+    // The rest time may fall on either side of an output time, so the paths may differ by one
+    // sample at the end.
+    const std::size_t n = std::min(r.path.size(), rm.path.size());
+    RC_ASSERT(std::max(r.path.size(), rm.path.size()) - n <= 1);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      worst = std::max({worst, std::abs(r.path[i].r_W_m.x() - rm.path[i].r_W_m.x()),
+                        std::abs(r.path[i].r_W_m.y() + rm.path[i].r_W_m.y()),
+                        std::abs(r.path[i].heading_rad + rm.path[i].heading_rad)});
+    }
+    const double scale = 1.0 + r.path_length_m + 1.0 * std::abs(r.total_rotation_rad);
+    pose.see(worst / scale);
+    RC_ASSERT(worst <= 1e-5 * scale);  // measured 1.9e-6
+    RC_ASSERT(r.zone_crossings == rm.zone_crossings);
+  });
   expect_share(compared);  // measured 0.840
 }
 

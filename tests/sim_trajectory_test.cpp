@@ -20,22 +20,10 @@
 #include "tests/support/defaults.h"
 #include "tests/support/trajectory_cars.h"
 
-
 namespace crashfit::sim {
 namespace {
 
-using tire::WheelMode;
-using tire::WheelParams;
-using vehicle::FL;
-using vehicle::FR;
-using vehicle::RL;
-using vehicle::RR;
-
 using namespace test::trajectory_cars;
-
-double kinetic_energy(const TrajectoryModel& m, const PathSample& p) {
-  return 0.5 * m.mass_kg * p.v_W_mps.squaredNorm() + 0.5 * m.yaw_inertia_kgm2 * p.yaw_rate_radps * p.yaw_rate_radps;
-}
 
 // A spin-out: heading 20°, 22 m/s forward and 4 m/s to the right, yawing at 120 deg/s.
 TrajectoryState spin_out() { return initial_state(Vec2(3.0, -2.0), 20 * kDeg, Vec2(22.0, 4.0), 120 * kDeg); }

@@ -26,15 +26,13 @@ TrajectoryModel trajectory_model(const scenario::VehicleDef& vehicle, double yaw
   if (!(yaw_inertia_kgm2 > 0.0) || !std::isfinite(yaw_inertia_kgm2)) {
     throw InputError(vehicle.where, "vehicle \"" + vehicle.id + "\": the trajectory needs a yaw inertia > 0");
   }
-  TrajectoryModel m;
-  m.wheels = vehicle::wheel_layout(vehicle, def.load_transfer);
-  m.mass_kg = vehicle.mass_kg;
-  m.yaw_inertia_kgm2 = yaw_inertia_kgm2;
-  m.wheel_params = wheel_params;
-  m.tire = tire;
-  m.road = road;
-  m.def = def;
-  return m;
+  return {.mass_kg = vehicle.mass_kg,
+          .yaw_inertia_kgm2 = yaw_inertia_kgm2,
+          .wheels = vehicle::wheel_layout(vehicle, def.load_transfer),
+          .wheel_params = wheel_params,
+          .tire = tire,
+          .road = road,
+          .def = def};
 }
 
 TrajectoryModel trajectory_model_of(const scenario::Scenario& s, const scenario::VehicleDef& v) {

@@ -1,6 +1,7 @@
 #pragma once
 // Test support: the vehicles the trajectory tests drive (a mid-size car and the IPTM Chevrolet),
-// their wheels, the Chevy's post-impact state, and the unit factors the tests write values in.
+// their wheels, the Chevy's post-impact state, the kinetic energy of a path sample, the names of
+// the wheels and wheel modes, and the unit factors the tests write values in.
 #include <array>
 #include <limits>
 #include <numbers>
@@ -8,6 +9,13 @@
 #include "sim/trajectory.h"
 
 namespace crashfit::test::trajectory_cars {
+
+using tire::WheelMode;
+using tire::WheelParams;
+using vehicle::FL;
+using vehicle::FR;
+using vehicle::RL;
+using vehicle::RR;
 
 inline constexpr double kG = 9.80665, kPi = std::numbers::pi, kDeg = kPi / 180.0;
 inline constexpr double kFt = 0.3048, kIn = 0.0254, kMph = 0.44704, kLbf = 4.4482216152605;
@@ -46,6 +54,11 @@ inline sim::TrajectoryModel chevy(const std::array<tire::WheelParams, 4>& wheels
 }
 inline sim::TrajectoryState chevy_post_impact() {
   return sim::initial_state(geom::Vec2::Zero(), 0.0, geom::Vec2(1.62 * kMph, -6.45 * kMph), 203.5 * kDeg);
+}
+
+// ½·m·|v|² + ½·I·ω² at a sample of the path.
+inline double kinetic_energy(const sim::TrajectoryModel& m, const sim::PathSample& p) {
+  return 0.5 * m.mass_kg * p.v_W_mps.squaredNorm() + 0.5 * m.yaw_inertia_kgm2 * p.yaw_rate_radps * p.yaw_rate_radps;
 }
 
 }  // namespace crashfit::test::trajectory_cars
