@@ -1,7 +1,9 @@
 // Tests of edr/correction: the paper's closed-form correction (Scurlock, Rich & Poe, eqs. 55-125
-// and Appendices 1-2). The paper works in US units; its inputs are converted here with exact
-// factors and every comparison with a printed number uses half a unit of the last printed digit.
-// The value this code measured is written beside each tolerance.
+// and Appendix 2): its defaults, Appendix 2 end to end, Tables 5 and 7, and identities over random
+// geometries; Appendix 1 is in edr_correction_appendix1_test.cpp, the R0 line and the statuses in
+// edr_correction_status_test.cpp. The paper works in US units; its inputs are converted with exact
+// factors (tests/support/correction_cases.h) and every comparison with a printed number uses half
+// a unit of the last printed digit. The value this code measured is written beside each tolerance.
 #include "edr/correction.h"
 #include "geom/angle.h"
 
@@ -11,110 +13,28 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <new>
 #include <numbers>
-#include <random>
 #include <vector>
 
 #include "tests/support/allocation_counter.h"
+#include "tests/support/correction_cases.h"
 #include "tests/support/defaults.h"
-
 
 namespace {
 
 using namespace crashfit::edr;
+using namespace crashfit::edr::correction_cases;
 
-// Exact conversion factors (the test's edge; the library is SI only).
-constexpr double kFt = 0.3048;
-constexpr double kIn = 0.0254;
-constexpr double kMph = 0.44704;
-constexpr double kLbf = 4.4482216152605;
-constexpr double kG = 9.80665;
-constexpr double kSlug = kLbf / kFt;  // kg (lbf·s²/ft)
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
-
-double mph(double v_mps) { return v_mps / kMph; }
-double ft(double x_m) { return x_m / kFt; }
-
-// ---- Appendix 2: 1998 Chevy Malibu (vehicle 1, carries the EDRs), 2002 Buick LeSabre ---------
-BodyParams chevy() {
-  BodyParams b;
-  b.mass_kg = 2832.0 * kLbf / kG;
-  b.yaw_inertia_kgm2 = 0.1478 * b.mass_kg * (190.0 * kIn) * (107.0 * kIn);
-  b.r_P_m = Vec2(-8.2 * kFt, 1.46 * kFt);
-  return b;
-}
-BodyParams buick() {
-  BodyParams b;
-  b.mass_kg = 3755.0 * kLbf / kG;
-  b.yaw_inertia_kgm2 = 0.1478 * b.mass_kg * (200.0 * kIn) * (112.0 * kIn);
-  b.r_P_m = Vec2(84.56 * kIn, 1.3 * kFt);
-  return b;
-}
-constexpr double kTheta2 = -90.0 * kDeg;
-
-CorrectionInput appendix2_input(double rx_ft, double ry_ft, double dvx_mph, double dvy_mph) {
-  CorrectionInput in;
-  in.body_1 = chevy();
-  in.body_2 = buick();
-  in.heading_2_in_1_rad = kTheta2;
-  in.restitution = 0.15;
-  in.r_BA_m = Vec2(rx_ft * kFt, ry_ft * kFt);
-  in.dv_1A_mps = Vec2(dvx_mph * kMph, dvy_mph * kMph);
-  return in;
-}
-CorrectionInput edr_A() { return appendix2_input(-7.8, -1.5, 5.09, -24.19); }
-CorrectionInput edr_B() { return appendix2_input(-6.98, -1.5, 5.09, -21.01); }
-CorrectionInput edr_C() { return appendix2_input(-0.67, 0.0, 0.64, -6.37); }
-CorrectionInput edr_D() { return appendix2_input(0.3, 0.73, 0.0, -5.73); }
-
-// Appendix 2's closing direction in vehicle 1's frame: the Chevy at rest, the Buick moving along
-// its heading, so v_rel = v1 − v2 = −|v2|·(cos θ2, sin θ2).
-Vec2 appendix2_closing_dir() { return Vec2(-std::cos(kTheta2), -std::sin(kTheta2)); }
-
-double k_sq(const BodyParams& b) { return b.yaw_inertia_kgm2 / b.mass_kg; }
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-Vec2 omega_cross(double w, const Vec2& r) { return w * Vec2(-r.y(), r.x()); }
 Mat2 frame_1_to_2(double th) {
   Mat2 M;
   M << std::cos(th), std::sin(th), -std::sin(th), std::cos(th);
   return M;
 }
 
-bool finite(double x) { return std::isfinite(x); }
-bool finite(const Vec2& v) { return finite(v.x()) && finite(v.y()); }
-bool all_finite(const CorrectionResult& r) {
-  bool ok = finite(r.R(0, 0)) && finite(r.R(0, 1)) && finite(r.R(1, 0)) && finite(r.R(1, 1)) && finite(r.det_R) &&
-            finite(r.distance_to_r0_line_m);
-  if (r.corrected) {
-    const Corrected& c = *r.corrected;
-    ok = ok && finite(c.dv_1_mps) && finite(c.dv_1_mag_mps) && finite(c.domega_1_radps) && finite(c.pdof_1_rad) &&
-         finite(c.lever_arm_1_m) && finite(c.gamma_1) && finite(c.dv_2_in_1_mps) && finite(c.dv_2_mps) &&
-         finite(c.dv_2_mag_mps) && finite(c.domega_2_radps) && finite(c.pdof_2_rad) && finite(c.lever_arm_2_m) &&
-         finite(c.gamma_2) && finite(c.closing_speed_pdof_mps) && finite(c.closing_speed_pdof_one_dv_mps) &&
-         finite(c.sensitivity);
-  }
-  return ok;
-}
-
-// Portable uniform numbers from a fixed-seed mt19937_64 (std::uniform_real_distribution's
-// algorithm differs between standard libraries).
-class Uniform {
- public:
-  explicit Uniform(std::uint64_t seed) : rng_(seed) {}
-  double operator()(double lo, double hi) {
-    const double u = static_cast<double>(rng_() >> 11) * 0x1.0p-53;  // [0, 1)
-    return lo + (hi - lo) * u;
-  }
-
- private:
-  std::mt19937_64 rng_;
-};
 
 // Realistic passenger-car geometries: masses 800-3000 kg, radius of gyration 1.1-1.6 m, impulse
 // centroids and EDRs within a 5.4 m x 2 m outline, readings up to 15 m/s per axis.
@@ -421,292 +341,5 @@ TEST(EdrCorrectionIdentities, NoHeapAllocationInCorrect) {
   EXPECT_TRUE(std::isfinite(sink));
 }
 
-// ---- 4. Appendix 1 ----------------------------------------------------------------------------
-TEST(EdrCorrectionAppendix1, ChevyAtRestGivesTheBuickSpeed) {
-  const CorrectionResult r = correct(edr_A(), correction_defaults());
-  ASSERT_TRUE(r.corrected.has_value());
-  const Corrected& c = *r.corrected;
-  ClosingAmbiguity g;
-  g.C_mps = c.closing_speed_pdof_mps;
-  g.dv_1_hat = c.dv_1_mps / c.dv_1_mag_mps;
-  g.dv_2_hat = -g.dv_1_hat;  // eq. (102)
-  g.v_1i_hat = Vec2(1.0, 0.0);                                   // irrelevant: the Chevy is at rest
-  g.v_2i_hat = Vec2(std::cos(kTheta2), std::sin(kTheta2));       // the Buick moves along its heading
-  g.dv_1_mag_mps = c.dv_1_mag_mps;
-  g.dv_2_mag_mps = c.dv_2_mag_mps;
-
-  const auto s = speeds_one_at_rest(g, 1);
-  ASSERT_TRUE(s.has_value());
-  EXPECT_EQ(s->speed_1_mps, 0.0);
-  EXPECT_NEAR(mph(s->speed_2_mps), 25.818, 0.0005);  // 25.818258
-  const auto vc = closing_speed_along(c.closing_speed_pdof_mps, g.dv_1_hat, appendix2_closing_dir());
-  ASSERT_TRUE(vc.has_value());
-  EXPECT_NEAR(s->speed_2_mps, *vc, 1e-12);
-
-  // Vehicle 2 at rest instead: x = C/A with A = −v̂1i·Δv̂1 = −0.255 < 0, a negative speed: refused.
-  EXPECT_FALSE(speeds_one_at_rest(g, 2).has_value());
-  // A mover perpendicular to Δv̂1 gives no information.
-  ClosingAmbiguity perp = g;
-  perp.v_2i_hat = Vec2(-g.dv_1_hat.y(), g.dv_1_hat.x());
-  EXPECT_FALSE(speeds_one_at_rest(perp, 1).has_value());
-  EXPECT_FALSE(speeds_one_at_rest(g, 0).has_value());
-  EXPECT_FALSE(speeds_one_at_rest(g, 3).has_value());
-}
-
-// A synthetic two-moving-vehicle collision built from a known momentum exchange.
-struct Synthetic {
-  ClosingAmbiguity g;
-  Vec2 v_1f_hat, v_2f_hat;
-  double speed_1 = 0, speed_2 = 0;
-};
-Synthetic make_synthetic(double m1, double m2, const Vec2& v1i, const Vec2& v2i, const Vec2& dv1) {
-  Synthetic s;
-  const Vec2 dv2 = -(m1 / m2) * dv1;  // eq. (102)
-  const Vec2 v1f = v1i + dv1, v2f = v2i + dv2;
-  const Vec2 dv1_hat = dv1.normalized();
-  s.g.dv_1_hat = dv1_hat;
-  s.g.dv_2_hat = dv2.normalized();
-  s.g.v_1i_hat = v1i.normalized();
-  s.g.v_2i_hat = v2i.normalized();
-  s.g.dv_1_mag_mps = dv1.norm();
-  s.g.dv_2_mag_mps = dv2.norm();
-  s.g.C_mps = -(v1i - v2i).dot(dv1_hat);  // the closing component along Δv̂1 (Appendix 1, P = CG)
-  s.v_1f_hat = v1f.normalized();
-  s.v_2f_hat = v2f.normalized();
-  s.speed_1 = v1i.norm();
-  s.speed_2 = v2i.norm();
-  return s;
-}
-
-TEST(EdrCorrectionAppendix1, KnownDepartureRecoversBothSpeeds) {
-  // Vehicle 1 at 12 m/s straight ahead; vehicle 2 at 15 m/s coming from the right (heading −100°
-  // in vehicle 1's frame); vehicle 1 pushed 5 m/s towards −70°. C = 8.886 m/s > 0 (a real contact).
-  const double m1 = 1284.6, m2 = 1703.2;
-  const Synthetic s = make_synthetic(m1, m2, Vec2(12.0, 0.0), 15.0 * Vec2(std::cos(-100 * kDeg), std::sin(-100 * kDeg)),
-                                     5.0 * Vec2(std::cos(-70 * kDeg), std::sin(-70 * kDeg)));
-  ASSERT_GT(s.g.C_mps, 0.0);
-  for (int known : {1, 2}) {
-    SCOPED_TRACE(known);
-    const auto v = speeds_known_departure(s.g, known, known == 1 ? s.v_1f_hat : s.v_2f_hat);
-    ASSERT_TRUE(v.has_value());
-    std::printf("[ measured ] known departure of vehicle %d: errors %.2e, %.2e m/s\n", known, v->speed_1_mps - 12.0,
-                v->speed_2_mps - 15.0);
-    EXPECT_NEAR(v->speed_1_mps, 12.0, 1e-12);  // measured errors 0 and -3.6e-15
-    EXPECT_NEAR(v->speed_2_mps, 15.0, 1e-12);  // measured errors -1.8e-15 and -1.8e-15
-  }
-  // No turn for the known vehicle: the law-of-sines triangle is degenerate.
-  EXPECT_FALSE(speeds_known_departure(s.g, 1, s.g.v_1i_hat).has_value());
-  EXPECT_FALSE(speeds_known_departure(s.g, 3, s.v_1f_hat).has_value());
-}
-
-TEST(EdrCorrectionAppendix1, KnownDepartureRandomCollisions) {
-  Uniform U(31337);
-  int tested = 0;
-  double max_err = 0;
-  for (int i = 0; i < 5000; ++i) {
-    const double m1 = U(800, 3000), m2 = U(800, 3000);
-    const double a1 = U(-kPi, kPi), a2 = U(-kPi, kPi), ad = U(-kPi, kPi);
-    const Vec2 v1i = U(2, 40) * Vec2(std::cos(a1), std::sin(a1));
-    const Vec2 v2i = U(2, 40) * Vec2(std::cos(a2), std::sin(a2));
-    const Vec2 dv1 = U(1, 15) * Vec2(std::cos(ad), std::sin(ad));
-    const Synthetic s = make_synthetic(m1, m2, v1i, v2i, dv1);
-    if (s.g.C_mps <= 0.0) continue;  // not a closing contact
-    const double A = -s.g.v_1i_hat.dot(s.g.dv_1_hat), B = s.g.v_2i_hat.dot(s.g.dv_1_hat);
-    const double sin1 = std::abs(cross(s.g.v_1i_hat, s.v_1f_hat)), sin2 = std::abs(cross(s.g.v_2i_hat, s.v_2f_hat));
-    for (int known : {1, 2}) {
-      // Keep the cases the method is conditioned for: a visible turn and a usable divisor.
-      if ((known == 1 ? sin1 : sin2) < 0.05 || std::abs(known == 1 ? B : A) < 0.05) continue;
-      const auto v = speeds_known_departure(s.g, known, known == 1 ? s.v_1f_hat : s.v_2f_hat);
-      ASSERT_TRUE(v.has_value()) << "case " << i << " known " << known;
-      max_err = std::max({max_err, std::abs(v->speed_1_mps - s.speed_1) / s.speed_1,
-                          std::abs(v->speed_2_mps - s.speed_2) / s.speed_2});
-      ++tested;
-    }
-  }
-  std::printf("[ measured ] Appendix 1 known departure: %d cases, max rel. error %.2e\n", tested, max_err);
-  EXPECT_GT(tested, 1000);
-  EXPECT_LE(max_err, 1e-9);  // measured 7.1e-14 over 4320 cases
-}
-
-// ---- 5. The Chevy's R0 line ---------------------------------------------------------------------
-TEST(EdrCorrectionR0Line, ChevyCrossesTheCentreLineBehindTheFrontAxle) {
-  const BodyParams c = chevy();
-  const double k1 = k_sq(c);
-  const R0Line line = r0_line(c.r_P_m, k1);
-  EXPECT_NEAR(line.point_m.dot(c.r_P_m), -k1, 1e-14);  // eq. (106)
-  const double t = -line.point_m.y() / line.direction.y();
-  const Vec2 crossing = line.point_m + t * line.direction;
-  EXPECT_NEAR(crossing.y(), 0.0, 1e-15);
-  // x = −k²/r_Px = k²/8.2 ft.
-  EXPECT_NEAR(ft(crossing.x()), k1 / (8.2 * kFt) / kFt, 1e-12);
-  EXPECT_NEAR(ft(crossing.x()), 2.545, 0.0005);  // 2.544693 ft = 30.54 in ahead of the CG
-  // The CG is 107 in·1026/2832 = 38.765 in behind the front axle (rear axle weight 1026 lbf of
-  // 2832), so the R0 line crosses the centre line 8.23 in behind the front axle; the paper says
-  // "about 9 inches".
-  const double cg_behind_front_axle_in = 107.0 * 1026.0 / 2832.0;
-  const double behind_axle_in = cg_behind_front_axle_in - crossing.x() / kIn;
-  EXPECT_GT(behind_axle_in, 7.0);  // measured 8.2285 in
-  EXPECT_LT(behind_axle_in, 10.0);
-  // An EDR at the crossing point is singular.
-  CorrectionInput in = edr_A();
-  in.r_BA_m = crossing;
-  const CorrectionResult r = correct(in, correction_defaults());
-  EXPECT_EQ(r.status, CorrectionStatus::Singular);
-  EXPECT_NEAR(r.det_R, 0.0, 1e-15);  // measured 2.2e-16
-  EXPECT_TRUE(all_finite(r));
-  // The distance field is the EDR's distance from the line: EDR D, |R| = 0.9332.
-  const CorrectionResult d = correct(edr_D(), correction_defaults());
-  EXPECT_NEAR(d.distance_to_r0_line_m, std::abs(d.det_R) * k1 / c.r_P_m.norm(), 1e-14);
-  EXPECT_NEAR(d.det_R, 0.9332, 0.00005);  // 0.933185
-}
-
-TEST(EdrCorrectionR0Line, NoLineForACentralImpulse) {
-  EXPECT_EQ(r0_line(Vec2::Zero(), 2.0).direction, Vec2::Zero());
-  EXPECT_EQ(r0_line(Vec2::Zero(), 2.0).point_m, Vec2::Zero());
-  EXPECT_FALSE(r0_point(Vec2(1.0, -3.0), Vec2::Zero(), 2.0).has_value());
-  // Δω = 0 also when Δv is along r_P.
-  EXPECT_FALSE(r0_point(Vec2(2.0, 1.0), Vec2(-4.0, -2.0), 2.0).has_value());
-
-  CorrectionInput in = edr_A();
-  in.body_1.r_P_m = Vec2::Zero();
-  const CorrectionResult r = correct(in, correction_defaults());
-  ASSERT_EQ(r.status, CorrectionStatus::Ok);
-  EXPECT_FALSE(r.has_r0_line);
-  EXPECT_EQ(r.R, Mat2::Identity());
-  EXPECT_EQ(r.det_R, 1.0);
-  ASSERT_TRUE(r.corrected.has_value());
-  EXPECT_EQ(r.corrected->dv_1_mps, in.dv_1A_mps);
-  EXPECT_EQ(r.corrected->domega_1_radps, 0.0);
-  EXPECT_EQ(r.corrected->lever_arm_1_m, 0.0);
-  EXPECT_EQ(r.corrected->gamma_1, 1.0);
-  EXPECT_TRUE(all_finite(r));
-}
-
-// ---- 6. Statuses -----------------------------------------------------------------------------
-TEST(EdrCorrectionStatus, NoImpulseForAZeroReading) {
-  const CorrectionResult r = correct(appendix2_input(-7.8, -1.5, 0.0, 0.0), correction_defaults());
-  EXPECT_EQ(r.status, CorrectionStatus::NoImpulse);
-  EXPECT_FALSE(r.corrected.has_value());
-  EXPECT_NEAR(r.det_R, 3.960, 0.0005);  // 3.960249: R and |R| still filled
-  EXPECT_TRUE(all_finite(r));
-  // A denormal-sized reading still has a direction and gives finite results.
-  const CorrectionResult tiny = correct(appendix2_input(-7.8, -1.5, 1e-300, -1e-300), correction_defaults());
-  EXPECT_EQ(tiny.status, CorrectionStatus::Ok);
-  EXPECT_TRUE(all_finite(tiny));
-}
-
-TEST(EdrCorrectionStatus, SingularAndNearSingularThresholds) {
-  const CorrectionDef def = correction_defaults();
-  EXPECT_EQ(def.singular_det_R, 0.01);
-  EXPECT_EQ(def.warn_det_R, 0.25);
-
-  // Put EDR A's reading at a point where |R| = s·|r_P|/k² for an offset s from the R0 line.
-  const CorrectionInput base = edr_A();
-  const double k1 = k_sq(base.body_1);
-  const Vec2& rP = base.body_1.r_P_m;
-  const R0Line line = r0_line(rP, k1);
-  auto at_det = [&](double det, double along) {
-    CorrectionInput in = base;
-    in.r_BA_m = line.point_m + along * line.direction + (det * k1 / rP.norm()) * rP.normalized();
-    return in;
-  };
-  for (double along : {-1.0, 0.0, 0.7}) {
-    for (double det : {0.1, -0.1, 0.2, -0.24}) {
-      const CorrectionResult r = correct(at_det(det, along), def);
-      EXPECT_EQ(r.status, CorrectionStatus::NearSingular) << det;
-      EXPECT_NEAR(r.det_R, det, 1e-12);
-      EXPECT_NEAR(r.distance_to_r0_line_m, std::abs(det) * k1 / rP.norm(), 1e-12);
-      ASSERT_TRUE(r.corrected.has_value());
-      EXPECT_TRUE(all_finite(r));
-    }
-    for (double det : {0.0, 1e-9, -1e-9, 0.005, -0.0099}) {
-      const CorrectionResult r = correct(at_det(det, along), def);
-      EXPECT_EQ(r.status, CorrectionStatus::Singular) << det;
-      EXPECT_FALSE(r.corrected.has_value());
-      EXPECT_TRUE(all_finite(r));
-    }
-    for (double det : {0.3, -0.3, 2.0, -2.0}) {
-      const CorrectionResult r = correct(at_det(det, along), def);
-      EXPECT_EQ(r.status, CorrectionStatus::Ok) << det;
-      EXPECT_TRUE(all_finite(r));
-    }
-  }
-  // Boundaries: |R| equal to singular_det_R is refused; equal to warn_det_R is not flagged.
-  const CorrectionResult a = correct(edr_A(), def);
-  CorrectionDef at_singular = def;
-  at_singular.singular_det_R = std::abs(a.det_R);
-  at_singular.warn_det_R = 10.0;
-  EXPECT_EQ(correct(edr_A(), at_singular).status, CorrectionStatus::Singular);
-  CorrectionDef at_warn = def;
-  at_warn.warn_det_R = std::abs(a.det_R);
-  EXPECT_EQ(correct(edr_A(), at_warn).status, CorrectionStatus::Ok);
-  at_warn.warn_det_R = std::nextafter(std::abs(a.det_R), 100.0);
-  EXPECT_EQ(correct(edr_A(), at_warn).status, CorrectionStatus::NearSingular);
-  // A zero threshold still refuses |R| = 0 exactly.
-  CorrectionDef zero;
-  zero.singular_det_R = 0.0;
-  zero.warn_det_R = 0.0;
-  CorrectionInput on_line = base;
-  on_line.r_BA_m = line.point_m;
-  const CorrectionResult z = correct(on_line, zero);
-  if (z.det_R == 0.0) {
-    EXPECT_EQ(z.status, CorrectionStatus::Singular);
-  }
-  EXPECT_TRUE(all_finite(z));
-}
-
-TEST(EdrCorrectionStatus, InvalidInputIsAStatusNotANaN) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<CorrectionInput> bad;
-  {
-    CorrectionInput in = edr_A(); in.body_1.mass_kg = 0.0; bad.push_back(in);
-  }
-  {
-    CorrectionInput in = edr_A(); in.body_2.mass_kg = -1.0; bad.push_back(in);
-  }
-  {
-    CorrectionInput in = edr_A(); in.body_1.yaw_inertia_kgm2 = 0.0; bad.push_back(in);
-  }
-  {
-    CorrectionInput in = edr_A(); in.body_2.yaw_inertia_kgm2 = nan; bad.push_back(in);
-  }
-  {
-    CorrectionInput in = edr_A(); in.dv_1A_mps.x() = nan; bad.push_back(in);
-  }
-  {
-    CorrectionInput in = edr_A(); in.r_BA_m.y() = inf; bad.push_back(in);
-  }
-  {
-    CorrectionInput in = edr_A(); in.body_2.r_P_m.x() = nan; bad.push_back(in);
-  }
-  {
-    CorrectionInput in = edr_A(); in.heading_2_in_1_rad = inf; bad.push_back(in);
-  }
-  {
-    CorrectionInput in = edr_A(); in.restitution = -0.1; bad.push_back(in);
-  }
-  {
-    CorrectionInput in = edr_A(); in.restitution = 1.5; bad.push_back(in);
-  }
-  {
-    CorrectionInput in = edr_A(); in.dv_1A_mps = Vec2(1e308, -1e308); bad.push_back(in);  // overflows
-  }
-  for (std::size_t i = 0; i < bad.size(); ++i) {
-    const CorrectionResult r = correct(bad[i], correction_defaults());
-    EXPECT_EQ(r.status, CorrectionStatus::InvalidInput) << i;
-    EXPECT_FALSE(r.corrected.has_value()) << i;
-    EXPECT_TRUE(all_finite(r)) << i;
-  }
-}
-
-TEST(EdrCorrectionClosingSpeed, AlongADirection) {
-  // |cos φ| = 1: the component is the speed; perpendicular: no information.
-  EXPECT_NEAR(*closing_speed_along(10.0, Vec2(0, -1), Vec2(0, 1)), 10.0, 1e-15);
-  EXPECT_NEAR(*closing_speed_along(10.0, Vec2(1, 0), Vec2(1, 1).normalized()), 10.0 * std::sqrt(2.0), 1e-14);
-  EXPECT_FALSE(closing_speed_along(10.0, Vec2(1, 0), Vec2(0, 1)).has_value());
-  EXPECT_FALSE(closing_speed_along(10.0, Vec2(1, 0), Vec2(1e-12, 1)).has_value());
-  EXPECT_FALSE(closing_speed_along(10.0, Vec2(0, 0), Vec2(0, 1)).has_value());
-}
 
 }  // namespace

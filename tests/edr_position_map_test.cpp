@@ -24,8 +24,21 @@ const MapFigure& figure(const std::vector<MapFigure>& f, const std::string& id) 
   throw std::runtime_error("no figure " + id);
 }
 
-// The corridor's EDR model (Figures 19-20): no reading below 4.4 kph, 2.9 kph less above it, the
-// 17 % branch beyond 2.9/0.17 kph of reading; and the correction is its inverse.
+// The bundled scenario, the truth of one of its CG accelerometers ("": the first) and the paper's
+// Figures 27-32 computed from them on the default grid. The truth points into the scenario, so the
+// fixture is not copied.
+struct Figures {
+  explicit Figures(const std::string& truth = "")
+      : s(scenario::load_scenario_file(kIptm)), t(map_truth(s, truth)), figs(paper_figures(s, t, position_map_defaults())) {}
+  Figures(const Figures&) = delete;
+  Figures& operator=(const Figures&) = delete;
+  const PositionMap& map(const std::string& id) const { return figure(figs, id).map; }
+
+  scenario::Scenario s;
+  MapTruth t;
+  std::vector<MapFigure> figs;
+};
+
 // Every default of PositionMapDef is its in-class value and what position_map_defaults() returns.
 TEST(PositionMapDefaults, InClassValuesAreTheDocumentedDefaults) {
   using test::expect_default;
@@ -34,6 +47,8 @@ TEST(PositionMapDefaults, InClassValuesAreTheDocumentedDefaults) {
   expect_default(in_class.singular_det_R, fn.singular_det_R, 0.01, "singular_det_R");
 }
 
+// The corridor's EDR model (Figures 19-20): no reading below 4.4 kph, 2.9 kph less above it, the
+// 17 % branch beyond 2.9/0.17 kph of reading; and the correction is its inverse.
 TEST(PositionMap, UpperCorridorReadingFollowsFigures19And20) {
   const auto c = scenario::paper_corridor();
   EXPECT_EQ(upper_corridor_reading(4.39 * kKph, c), 0.0);
@@ -56,11 +71,10 @@ TEST(PositionMap, UpperCorridorReadingFollowsFigures19And20) {
 // r_Px = −8.2 ft gives x = 2.545 ft = 30.54 in ahead of the CG, 38.76 − 30.54 = 8.2 in behind the
 // axle.
 TEST(PositionMap, R0LineCrossesCentreLineBehindFrontAxle) {
-  const auto s = scenario::load_scenario_file(kIptm);
-  const MapTruth t = map_truth(s, "");
+  const Figures f;
+  const MapTruth& t = f.t;
   ASSERT_EQ(t.accelerometer->id, "cg-global");
-  const auto figs = paper_figures(s, t, position_map_defaults());
-  const PositionMap& m = figure(figs, "fig29").map;
+  const PositionMap& m = f.map("fig29");
   ASSERT_TRUE(m.r0_line);
   const R0Line& l = *m.r0_line;
   const double x_cross = l.point_m.x() - l.point_m.y() * l.direction.x() / l.direction.y();
@@ -88,10 +102,9 @@ TEST(PositionMap, ReadingOnR0LineIsPerpendicularToIt) {
 // The zero box's side is 2·Δv_thr/Δω1 with Δω1 from eq. (67); every EDR inside reads zero on both
 // components, and it is centred on the R0 point.
 TEST(PositionMap, ZeroBoxSideMatchesFormula) {
-  const auto s = scenario::load_scenario_file(kIptm);
-  const MapTruth t = map_truth(s, "");
-  const auto figs = paper_figures(s, t, position_map_defaults());
-  const PositionMap& m = figure(figs, "fig29").map;
+  const Figures f;
+  const MapTruth& t = f.t;
+  const PositionMap& m = f.map("fig29");
   ASSERT_TRUE(m.zero);
   const Vec2 dv = t.accelerometer->dv_mps, rP = t.r_P_m;
   const double domega = (rP.x() * dv.y() - rP.y() * dv.x()) / t.k_sq_m2;  // eq. (67)
@@ -142,10 +155,9 @@ TEST(PositionMap, ZeroBoxSideMatchesFormula) {
 // (81)-(82) turn (o, o) into Δv_CG,Est = o·((d − b), (a − c))/|R| with R of eq. (74): the error
 // amplification of eqs. (124)-(125), position-dependent, not the truth.
 TEST(PositionMap, InsideZeroBoxCorrectedReadingsAreTheOffset) {
-  const auto s = scenario::load_scenario_file(kIptm);
-  const MapTruth t = map_truth(s, "");
-  const auto figs = paper_figures(s, t, position_map_defaults());
-  const PositionMap& m = figure(figs, "fig30").map;
+  const Figures f;
+  const MapTruth& t = f.t;
+  const PositionMap& m = f.map("fig30");
   ASSERT_TRUE(m.zero);
   const double o = 2.9 * kKph, k2 = t.k_sq_m2;
   const Vec2 rP = t.r_P_m;
@@ -173,10 +185,8 @@ TEST(PositionMap, InsideZeroBoxCorrectedReadingsAreTheOffset) {
 
 // Figure 27: with no degradation the estimate is the truth wherever R is invertible.
 TEST(PositionMap, NoDegradationRecoversTruthOffR0Line) {
-  const auto s = scenario::load_scenario_file(kIptm);
-  const MapTruth t = map_truth(s, "cg-local");
-  const auto figs = paper_figures(s, t, position_map_defaults());
-  const PositionMap& m = figure(figs, "fig27").map;
+  const Figures f("cg-local");
+  const PositionMap& m = f.map("fig27");
   EXPECT_NEAR(m.input.dv_cg_true_mps.x() / kMph, 1.04, 1e-12);
   int defined = 0, undefined = 0;
   double max_err = 0.0;
