@@ -14,11 +14,7 @@ namespace crashfit::app {
 namespace {
 
 constexpr double kG = 9.80665, kLbf = 4.4482216152605;
-const std::string kIptm = std::string(CRASHFIT_SOURCE_DIR) + "/scenarios/iptm-2018-test3.toml";
-
-using test_support::CliRun;
-using test_support::read;
-using test_support::run;
+using namespace test_support;
 
 // One directory per test: ctest runs the tests of this file in parallel processes.
 std::filesystem::path temp_dir() {
