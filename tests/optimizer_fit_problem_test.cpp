@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "tests/support/fit.h"
+#include "tests/support/iptm.h"
 #include "vehicle/crush_profile.h"
 
 namespace crashfit::optimizer {
@@ -16,21 +18,13 @@ using scenario::FitParameterKind;
 using scenario::FitTargetKind;
 
 constexpr double kMph = 0.44704, kFt = 0.3048, kIn = 0.0254, kDeg = std::numbers::pi / 180.0;
-const std::string kIptm = std::string(CRASHFIT_SOURCE_DIR) + "/scenarios/iptm-2018-test3.toml";
+// The bundled scenario as read (the impulse centroids not yet resolved from the crush profiles).
+scenario::Scenario iptm() { return scenario::load_scenario_file(test::kIptmScenario); }
 
-scenario::Scenario iptm() { return scenario::load_scenario_file(kIptm); }
-
+// A free parameter at line 7 of the file.
 scenario::FitParameterDef param(FitParameterKind kind, const std::string& vehicle, double initial, double lower, double upper,
                                 int wheel = -1) {
-  scenario::FitParameterDef d;
-  d.kind = kind;
-  d.vehicle = vehicle;
-  d.wheel = wheel;
-  d.initial = initial;
-  d.lower = lower;
-  d.upper = upper;
-  d.where = {"", 7, "fit.parameters[0]"};
-  return d;
+  return test::fit_parameter(kind, vehicle, initial, lower, upper, wheel, {"", 7, "fit.parameters[0]"});
 }
 
 scenario::FitTargetDef partial_rest() {
@@ -137,13 +131,7 @@ TEST(FitProblem, ImpactPointResidualAgainstTheCrushCentroid) {
   auto off = param(FitParameterKind::ImpactOffset, "", 0.0, -0.3, 0.3);
   off.crush = "contact damage only";
   f.parameters.push_back(off);
-  scenario::FitTargetDef t;
-  t.kind = FitTargetKind::ImpactPoint;
-  t.vehicle = "chevy";
-  t.crush = "contact damage only";
-  t.point = scenario::CrushPoint::Centroid;
-  t.tolerance = 1 * kIn;
-  f.targets.push_back(t);
+  f.targets.push_back(test::impact_point_target("chevy", "contact damage only", 1 * kIn));
   const FitProblem p = make_fit_problem(s, f);
   const Evaluation e0 = evaluate(p, {0.0});
   ASSERT_TRUE(e0.ok) << e0.failure;
@@ -235,12 +223,7 @@ TEST(FitProblem, BadInputIsAnInputErrorNamingTheEntry) {
   }
   {
     scenario::FitDef f = speed_fit();
-    scenario::FitTargetDef t;
-    t.kind = FitTargetKind::ImpactPoint;
-    t.vehicle = "chevy";
-    t.crush = "contact damage";
-    t.tolerance = 0.05;
-    f.targets.push_back(t);
+    f.targets.push_back(test::impact_point_target("chevy", "contact damage", 0.05));
     const std::string m = error_of(s, f);
     EXPECT_NE(m.find("unknown crush profile \"contact damage\""), std::string::npos) << m;
   }

@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <numbers>
 
+#include "tests/support/fit.h"
 #include "tests/support/fixed_object.h"
+#include "tests/support/iptm.h"
 #include "vehicle/crush_profile.h"
 
 namespace crashfit::optimizer {
@@ -19,25 +21,7 @@ using scenario::FitParameterKind;
 using scenario::FitTargetKind;
 
 constexpr double kMph = 0.44704, kFt = 0.3048, kIn = 0.0254, kDeg = std::numbers::pi / 180.0;
-const std::string kIptm = std::string(CRASHFIT_SOURCE_DIR) + "/scenarios/iptm-2018-test3.toml";
-
-scenario::Scenario iptm() {
-  auto s = scenario::load_scenario_file(kIptm);
-  vehicle::resolve_impulse_centroids(s);
-  return s;
-}
-
-scenario::FitParameterDef param(FitParameterKind kind, const std::string& vehicle, double initial, double lower, double upper,
-                                int wheel = -1) {
-  scenario::FitParameterDef d;
-  d.kind = kind;
-  d.vehicle = vehicle;
-  d.wheel = wheel;
-  d.initial = initial;
-  d.lower = lower;
-  d.upper = upper;
-  return d;
-}
+using test::fit_parameter;
 
 scenario::FitTargetDef full_rest(const std::string& vehicle) {
   scenario::FitTargetDef t;
@@ -82,7 +66,7 @@ struct Synthetic {
 Synthetic make_case(scenario::Side side, double profile_offset_m, double heading_2_rad, double normal_in_1_rad, const Vec2& r_2P_m,
                     double v1_mph, double v2_mph) {
   Synthetic c;
-  c.s = iptm();
+  c.s = test::iptm_scenario();
   c.v1_mps = v1_mph * kMph;
   c.v2_mps = v2_mph * kMph;
   scenario::Scenario& s = c.s;
@@ -115,20 +99,14 @@ Synthetic make_case(scenario::Side side, double profile_offset_m, double heading
 // the crush centroid as targets.
 scenario::FitDef synthetic_fit(const Synthetic& c) {
   scenario::FitDef f;
-  f.parameters.push_back(param(FitParameterKind::Speed, "chevy", c.v1_mps + 12 * kMph, 0.0, 40 * kMph));
-  f.parameters.push_back(param(FitParameterKind::Speed, "buick", c.v2_mps - 15 * kMph, 0.0, 60 * kMph));
-  auto off = param(FitParameterKind::ImpactOffset, "", 0.25, -0.4, 0.4);
+  f.parameters.push_back(fit_parameter(FitParameterKind::Speed, "chevy", c.v1_mps + 12 * kMph, 0.0, 40 * kMph));
+  f.parameters.push_back(fit_parameter(FitParameterKind::Speed, "buick", c.v2_mps - 15 * kMph, 0.0, 60 * kMph));
+  auto off = fit_parameter(FitParameterKind::ImpactOffset, "", 0.25, -0.4, 0.4);
   off.crush = "synthetic";
   f.parameters.push_back(off);
   f.targets.push_back(full_rest("chevy"));
   f.targets.push_back(full_rest("buick"));
-  scenario::FitTargetDef ip;
-  ip.kind = FitTargetKind::ImpactPoint;
-  ip.vehicle = "chevy";
-  ip.crush = "synthetic";
-  ip.point = scenario::CrushPoint::Centroid;
-  ip.tolerance = 2 * kIn;
-  f.targets.push_back(ip);
+  f.targets.push_back(test::impact_point_target("chevy", "synthetic", 2 * kIn));
   f.max_evaluations = 800;
   f.profile = scenario::FitProfileMode::None;
   return f;
@@ -162,7 +140,7 @@ TEST(Fit, SyntheticPoleImpactRecoversTheSpeed) {
   const scenario::RestEvidence& rest = s.evidence.rests[0];
 
   scenario::FitDef f;
-  f.parameters.push_back(param(FitParameterKind::Speed, "car", 25 * kMph, 10 * kMph, 60 * kMph));
+  f.parameters.push_back(fit_parameter(FitParameterKind::Speed, "car", 25 * kMph, 10 * kMph, 60 * kMph));
   f.targets.push_back(full_rest("car"));
   f.max_evaluations = 300;
   f.profile = scenario::FitProfileMode::None;
@@ -199,18 +177,12 @@ TEST(Fit, SyntheticBarrierImpactRecoversSpeedAndImpactPoint) {
   ASSERT_EQ(s.evidence.rests.size(), 1u);
 
   scenario::FitDef f;
-  f.parameters.push_back(param(FitParameterKind::Speed, "car", 25 * kMph, 10 * kMph, 60 * kMph));
-  auto off = param(FitParameterKind::ImpactOffset, "", 0.15, -0.2, 0.2);
+  f.parameters.push_back(fit_parameter(FitParameterKind::Speed, "car", 25 * kMph, 10 * kMph, 60 * kMph));
+  auto off = fit_parameter(FitParameterKind::ImpactOffset, "", 0.15, -0.2, 0.2);
   off.crush = "front";
   f.parameters.push_back(off);
   f.targets.push_back(full_rest("car"));
-  scenario::FitTargetDef ip;
-  ip.kind = FitTargetKind::ImpactPoint;
-  ip.vehicle = "car";
-  ip.crush = "front";
-  ip.point = scenario::CrushPoint::Centroid;
-  ip.tolerance = 2 * kIn;
-  f.targets.push_back(ip);
+  f.targets.push_back(test::impact_point_target("car", "front", 2 * kIn));
   f.max_evaluations = 600;
   f.profile = scenario::FitProfileMode::None;
   const FitResult res = run_fit(make_fit_problem(s, f), fit_options(f));
@@ -247,9 +219,9 @@ TEST(Fit, SyntheticRearEndRecoversTheSpeeds) {
 // with the buick moving along the chevy's −y): those evaluations fail, are penalised and counted,
 // and the fit still finishes at an angle that closes.
 TEST(Fit, FailingSimulationsArePenalisedAndCounted) {
-  auto s = iptm();
+  auto s = test::iptm_scenario();
   scenario::FitDef f;
-  f.parameters.push_back(param(FitParameterKind::ContactAngle, "", -60 * kDeg, -170 * kDeg, 40 * kDeg));
+  f.parameters.push_back(fit_parameter(FitParameterKind::ContactAngle, "", -60 * kDeg, -170 * kDeg, 40 * kDeg));
   scenario::FitTargetDef rest;
   rest.kind = FitTargetKind::Rest;
   rest.vehicle = "chevy";
@@ -379,7 +351,7 @@ TEST(Fit, BudgetAndTrace) {
 TEST(Fit, ProfileEdgesAreWhereTheObjectiveRisesByOne) {
   const Synthetic c = make_case(scenario::Side::Right, -1.5, -90 * kDeg, -90 * kDeg, Vec2(84.56 * kIn, 0.3), 8.0, 27.0);
   scenario::FitDef f;
-  f.parameters.push_back(param(FitParameterKind::Speed, "buick", 20 * kMph, 10 * kMph, 50 * kMph));
+  f.parameters.push_back(fit_parameter(FitParameterKind::Speed, "buick", 20 * kMph, 10 * kMph, 50 * kMph));
   f.targets.push_back(full_rest("chevy"));
   f.max_evaluations = 200;
   f.profile = scenario::FitProfileMode::Fixed;
@@ -410,8 +382,8 @@ TEST(Fit, ProfileEdgesAreWhereTheObjectiveRisesByOne) {
 TEST(Fit, DeterminedFlagsFollowTheProfiles) {
   const Synthetic c = make_case(scenario::Side::Right, -1.5, -90 * kDeg, -90 * kDeg, Vec2(84.56 * kIn, 0.3), 8.0, 27.0);
   scenario::FitDef f;
-  f.parameters.push_back(param(FitParameterKind::Speed, "buick", 20 * kMph, 10 * kMph, 50 * kMph));
-  f.parameters.push_back(param(FitParameterKind::Brake, "buick", 0.5, 0.0, 1.0, 2));
+  f.parameters.push_back(fit_parameter(FitParameterKind::Speed, "buick", 20 * kMph, 10 * kMph, 50 * kMph));
+  f.parameters.push_back(fit_parameter(FitParameterKind::Brake, "buick", 0.5, 0.0, 1.0, 2));
   f.targets.push_back(full_rest("chevy"));
   f.max_evaluations = 200;
   f.profile = scenario::FitProfileMode::Fixed;
@@ -441,7 +413,7 @@ TEST(Fit, DeterminedFlagsFollowTheProfiles) {
 TEST(Fit, QualityFlagsAFitThatMissesItsEvidence) {
   Synthetic c = make_case(scenario::Side::Right, -1.5, -90 * kDeg, -90 * kDeg, Vec2(84.56 * kIn, 0.3), 8.0, 27.0);
   scenario::FitDef f;
-  f.parameters.push_back(param(FitParameterKind::Speed, "buick", 20 * kMph, 10 * kMph, 50 * kMph));
+  f.parameters.push_back(fit_parameter(FitParameterKind::Speed, "buick", 20 * kMph, 10 * kMph, 50 * kMph));
   f.targets.push_back(full_rest("chevy"));
   f.max_evaluations = 100;
   f.profile = scenario::FitProfileMode::None;
@@ -469,7 +441,7 @@ TEST(Fit, ChiSquareQuantiles) {
 
 // [fit.variants.NAME] adds its targets to [fit]; an unknown name is an InputError at [fit].
 TEST(Fit, VariantsAddTheirTargets) {
-  const auto s = iptm();
+  const auto s = test::iptm_scenario();
   const scenario::FitDef base = fit_configuration(s, "");
   const scenario::FitDef lab = fit_configuration(s, "laboratory");
   EXPECT_EQ(base.variant, "");
@@ -507,7 +479,7 @@ struct IptmFit {
 };
 
 IptmFit iptm_fit(const std::string& variant) {
-  const auto s = iptm();
+  const auto s = test::iptm_scenario();
   scenario::FitDef f = fit_configuration(s, variant);
   // The evaluation budget decides where the fit stops, not the clock: the time budget is a safety
   // stop, and a slow (sanitizer) build must reach the same answer.
@@ -526,6 +498,33 @@ void print_fit(const char* label, const IptmFit& k) {
               r.profile_evaluations, r.profile_wall_s);
 }
 
+// What both IPTM acceptances require: the best point simulated, the fit consistent, a profile for
+// each of the five parameters, and the speed's profile holding the VBox's 27 mph.
+void expect_speed_profile_holds_the_vbox(const FitResult& r) {
+  ASSERT_TRUE(r.best.ok);
+  EXPECT_TRUE(r.quality.consistent) << r.quality.reason;
+  ASSERT_EQ(r.profiles.size(), 5u);
+  EXPECT_LT(r.profiles[0].lower / kMph, 27.0);
+  EXPECT_GT(r.profiles[0].upper / kMph, 27.0);
+}
+
+// The speed's best point and profile edges (mph) at this code's regression values, within `tol_mph`.
+void expect_speed_regression(const FitResult& r, double best_mph, double lower_mph, double upper_mph, double tol_mph) {
+  EXPECT_NEAR(r.x_best[0] / kMph, best_mph, tol_mph);
+  EXPECT_NEAR(r.profiles[0].lower / kMph, lower_mph, tol_mph);
+  EXPECT_NEAR(r.profiles[0].upper / kMph, upper_mph, tol_mph);
+}
+
+// Every one of the fit's `targets` is met at the best point (each scaled residual within 0.05);
+// then the fit is printed.
+void expect_targets_met(const IptmFit& k, std::size_t targets, const char* label) {
+  const FitResult& r = k.result;
+  ASSERT_EQ(r.best.targets.size(), targets);
+  for (const auto& t : r.best.targets)
+    for (const auto& res : t.residuals) EXPECT_LT(std::abs(res.scaled), 0.05) << res.name;
+  print_fit(label, k);
+}
+
 // The bundled [fit]: the evidence of a real case (the Chevy's documented rest, 15.3 ft and 135°,
 // tolerances 1 ft and 5°; the impact point at the maximum crush, tolerance 4.6 in), no laboratory
 // target. The objective is flat along the speed between steep walls: the profile bounds the
@@ -540,20 +539,14 @@ TEST(Fit, IptmRealCaseAcceptance) {
     EXPECT_NE(t.def.kind, FitTargetKind::Dv) << t.name;
   }
   EXPECT_TRUE(cross_check_independence(k.problem).independent);
-  ASSERT_TRUE(r.best.ok);
-  EXPECT_TRUE(r.quality.consistent) << r.quality.reason;
-  ASSERT_EQ(r.profiles.size(), 5u);
-  const Profile& speed = r.profiles[0];
   // The independent check: the profile holds the VBox's 27 mph.
-  EXPECT_LT(speed.lower / kMph, 27.0);
-  EXPECT_GT(speed.upper / kMph, 27.0);
+  ASSERT_NO_FATAL_FAILURE(expect_speed_profile_holds_the_vbox(r));
+  const Profile& speed = r.profiles[0];
   // Regression values (this code's own answer), at the tolerance of numerical noise: with CVODE's
   // rtol and atol at 1e-9 and 3e-8 instead of 1e-8 the best point moved by +0.0003 and -0.0033 mph
   // and the profile edges by less than 0.0035 mph. Measured: 30.0022 mph, profile
   // [22.6587, 33.1271] mph (width 10.47 mph, 26 % of the bounds).
-  EXPECT_NEAR(r.x_best[0] / kMph, 30.0022, 0.01);
-  EXPECT_NEAR(speed.lower / kMph, 22.6587, 0.01);
-  EXPECT_NEAR(speed.upper / kMph, 33.1271, 0.01);
+  expect_speed_regression(r, 30.0022, 22.6587, 33.1271, 0.01);
   // Not determined: the objective half-way from the best point to either edge is within 1/16 of
   // the best (measured rises 0.0074 and 6.5e-6 against a quadratic's 0.25).
   EXPECT_FALSE(speed.determined);
@@ -564,10 +557,7 @@ TEST(Fit, IptmRealCaseAcceptance) {
   EXPECT_TRUE(mu.lower_at_bound && mu.upper_at_bound);
   EXPECT_FALSE(mu.determined);
   // Every target is met at the best point (measured residuals 0.000, 0.000; 0.000, 0.004).
-  ASSERT_EQ(r.best.targets.size(), 2u);
-  for (const auto& t : r.best.targets)
-    for (const auto& res : t.residuals) EXPECT_LT(std::abs(res.scaled), 0.05) << res.name;
-  print_fit("IPTM, real case", k);
+  expect_targets_met(k, 2u, "IPTM, real case");
 #if !defined(__SANITIZE_ADDRESS__)
   // Under 10 s on one core (measured 1.5-2.2 s; the sanitizer build is not timed).
   EXPECT_LT(r.wall_s, 10.0);
@@ -583,26 +573,17 @@ TEST(Fit, IptmLaboratoryAcceptance) {
   const IptmFit k = iptm_fit("laboratory");
   const FitResult& r = k.result;
   EXPECT_FALSE(cross_check_independence(k.problem).independent);
-  ASSERT_TRUE(r.best.ok);
-  EXPECT_TRUE(r.quality.consistent) << r.quality.reason;
-  ASSERT_EQ(r.profiles.size(), 5u);
+  ASSERT_NO_FATAL_FAILURE(expect_speed_profile_holds_the_vbox(r));
   const Profile& speed = r.profiles[0];
-  EXPECT_LT(speed.lower / kMph, 27.0);
-  EXPECT_GT(speed.upper / kMph, 27.0);
   // Regression values at the noise measured as above (2e-5 mph for the point and the edges):
   // 27.1276 mph (+0.13 from the VBox), profile [25.7995, 28.4948] mph (width 2.70 mph).
-  EXPECT_NEAR(r.x_best[0] / kMph, 27.1276, 0.001);
-  EXPECT_NEAR(speed.lower / kMph, 25.7995, 0.001);
-  EXPECT_NEAR(speed.upper / kMph, 28.4948, 0.001);
+  expect_speed_regression(r, 27.1276, 25.7995, 28.4948, 0.001);
   EXPECT_TRUE(speed.determined);
   // The profile's rise half-way to each edge is a quadratic's quarter of the threshold (measured
   // 0.237, 0.249).
   EXPECT_NEAR(speed.rise_lower, 0.25, 0.05);
   EXPECT_NEAR(speed.rise_upper, 0.25, 0.05);
-  ASSERT_EQ(r.best.targets.size(), 3u);
-  for (const auto& t : r.best.targets)
-    for (const auto& res : t.residuals) EXPECT_LT(std::abs(res.scaled), 0.05) << res.name;
-  print_fit("IPTM, laboratory", k);
+  expect_targets_met(k, 3u, "IPTM, laboratory");
 }
 
 }  // namespace
