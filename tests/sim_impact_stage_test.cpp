@@ -284,7 +284,7 @@ std::string motion_text(double vx, double vy, double heading_deg = 0.0, double y
   return buf;
 }
 
-std::string model_keys(const std::string& model, double e, const std::string& friction) {
+std::string model_keys(const std::string& model, const std::string& friction) {
   std::string k = "model = \"" + model + "\"\n";
   if (model == "ratio") k += "impulse_ratio = 0.0\n";
   if (model != "isotropic") k += "friction = " + friction + "\n";
@@ -305,7 +305,7 @@ TEST(ObjectImpact, CentralWallImpactIsNewtonsResult) {
   for (const std::string model : {"full", "ratio", "isotropic"}) {
     for (const double e : {0.0, 0.1, 0.5, 1.0}) {
       const double v = 15.0;
-      const auto s = with_restitution(test::object_scenario(model_keys(model, e, "0.6"), motion_text(v, 0.0), test::wall_at(1.7)), e);
+      const auto s = with_restitution(test::object_scenario(model_keys(model, "0.6"), motion_text(v, 0.0), test::wall_at(1.7)), e);
       const ImpactStage st = run_impact_stage(s, impact_stage_defaults());
       ASSERT_EQ(st.result.status, ImpactStatus::Ok) << model << " e=" << e;
       EXPECT_EQ(st.object, &*s.impact->object);
@@ -342,7 +342,7 @@ TEST(ObjectImpact, CentralWallImpactIsNewtonsResult) {
 TEST(ObjectImpact, EccentricWallImpactIsTheTwoBodyLimit) {
   const double v = 17.88, e = 0.1;  // 40 mph
   const std::string centroid = "centroid_1 = [\"2.0 m\", \"0.6 m\"]\n";
-  const auto s_full = test::object_scenario(model_keys("full", e, "\"none\"") + centroid, motion_text(v, 0.0), test::wall_at(1.7));
+  const auto s_full = test::object_scenario(model_keys("full", "\"none\"") + centroid, motion_text(v, 0.0), test::wall_at(1.7));
   const ImpactStage st = run_impact_stage(s_full, impact_stage_defaults());
   ASSERT_EQ(st.result.status, ImpactStatus::Ok);
   const double m = test::kCarMass_kg, I = test::kCarYawInertia_kgm2;
@@ -363,7 +363,7 @@ TEST(ObjectImpact, EccentricWallImpactIsTheTwoBodyLimit) {
   EXPECT_NEAR(st.result.separation_t_mps, 0.0, 1e-12 * v);  // full impact: no slip at separation
 
   // (b) Frictionless: the impulse along n only.
-  const auto s_ratio = test::object_scenario(model_keys("ratio", e, "\"none\"") + centroid, motion_text(v, 0.0), test::wall_at(1.7));
+  const auto s_ratio = test::object_scenario(model_keys("ratio", "\"none\"") + centroid, motion_text(v, 0.0), test::wall_at(1.7));
   const ImpactStage sr = run_impact_stage(s_ratio, impact_stage_defaults());
   ASSERT_EQ(sr.result.status, ImpactStatus::Ok);
   const double rxn = r.x() * n.y() - r.y() * n.x();
@@ -415,7 +415,7 @@ TEST(ObjectImpact, ObliqueWallFrictionCapAndCriticalRatio) {
     const double mu0 = v_t / ((1.0 + e) * v_n * (1.0 + m * r * r / I));
     for (const double factor : {0.5, 0.99, 1.01, 2.0}) {
       const double cap = factor * std::abs(mu0);
-      const auto s = test::object_scenario(model_keys("full", e, std::to_string(cap)) + centroid,
+      const auto s = test::object_scenario(model_keys("full", std::to_string(cap)) + centroid,
                                            motion_text(v_W.x(), v_W.y()), wall);
       const ImpactStage st = run_impact_stage(s, impact_stage_defaults());
       ASSERT_EQ(st.result.status, ImpactStatus::Ok);
@@ -451,7 +451,7 @@ TEST(ObjectImpact, ObliqueWallFrictionCapAndCriticalRatio) {
 TEST(ObjectImpact, EnergyNeverIncreases) {
   std::mt19937_64 rng(16);
   auto U = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
-  scenario::Scenario s = test::object_scenario(model_keys("full", 0.1, "0.6"), motion_text(10.0, 0.0), test::wall_at(1.7));
+  scenario::Scenario s = test::object_scenario(model_keys("full", "0.6"), motion_text(10.0, 0.0), test::wall_at(1.7));
   const vehicle::Outline o = vehicle::vehicle_outline(s.vehicles[0]);
   const double m = test::kCarMass_kg, I = test::kCarYawInertia_kgm2;
   double worst_gain = 0, worst_book = 0;
@@ -521,7 +521,7 @@ TEST(ObjectImpact, MirrorSymmetry) {
   double worst = 0;
   for (const std::string& object : objects) {
     for (const std::string model : {"full", "ratio", "isotropic"}) {
-      std::string keys = model_keys(model, 0.1, "0.5");
+      std::string keys = model_keys(model, "0.5");
       if (model == "ratio") keys = "model = \"ratio\"\nimpulse_ratio = 0.2\nfriction = 0.5\n";
       const auto s = test::object_scenario(keys, motion_text(16.0, 3.0, 5.0, 20.0), object);
       const ImpactStage a = run_impact_stage(s, impact_stage_defaults());
@@ -544,22 +544,22 @@ TEST(ObjectImpact, MirrorSymmetry) {
 // The object stage's input errors: an outline that does not reach the object, a wall through the CG.
 TEST(ObjectImpact, InputErrors) {
   {
-    const auto s = test::object_scenario(model_keys("full", 0.1, "0.6"), motion_text(15.0, 0.0), test::wall_at(2.5));
+    const auto s = test::object_scenario(model_keys("full", "0.6"), motion_text(15.0, 0.0), test::wall_at(2.5));
     expect_input_error(s, "impact.motion_1.position", "does not touch rigid wall");
   }
   {
-    const auto s = test::object_scenario(model_keys("full", 0.1, "0.6"), motion_text(15.0, 0.0),
+    const auto s = test::object_scenario(model_keys("full", "0.6"), motion_text(15.0, 0.0),
                                          "name = \"w\"\nkind = \"wall\"\nline = [[\"0 m\", \"-10 m\"], [\"0 m\", \"10 m\"]]\n");
     expect_input_error(s, "impact.object.line", "passes through the CG");
   }
   {
-    auto s = test::object_scenario(model_keys("full", 0.1, "0.6"), motion_text(15.0, 0.0), test::wall_at(1.7));
+    auto s = test::object_scenario(model_keys("full", "0.6"), motion_text(15.0, 0.0), test::wall_at(1.7));
     s.impact->motion_1.reset();
     expect_input_error(s, "impact.motion_1", "[impact.motion_1]");
   }
   {
     // Moving away from the wall: not closing is a status, as for two vehicles.
-    const auto s = test::object_scenario(model_keys("full", 0.1, "0.6"), motion_text(-5.0, 0.0), test::wall_at(1.7));
+    const auto s = test::object_scenario(model_keys("full", "0.6"), motion_text(-5.0, 0.0), test::wall_at(1.7));
     EXPECT_EQ(run_impact_stage(s, impact_stage_defaults()).result.status, ImpactStatus::NotClosing);
   }
 }

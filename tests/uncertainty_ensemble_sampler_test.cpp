@@ -15,10 +15,12 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <new>
 #include <numbers>
+#include <tuple>
 
 #include "units/input_error.h"
 
@@ -124,15 +126,19 @@ Moments slide_quadrature() {
   return r;
 }
 
-SamplerConfig slide_config(unsigned threads) {
+// A run of `ensembles` ensembles of `walkers` walkers each from `seed`: `warmup` steps discarded,
+// `steps` stored, on `threads` threads.
+SamplerConfig config(std::uint64_t seed, std::size_t walkers, std::uint64_t ensembles, std::uint64_t warmup,
+                     std::uint64_t steps, unsigned threads) {
   SamplerConfig c;
-  c.seed = 20240615;
-  c.walkers = 32;
-  c.ensembles = 4;
-  c.warmup_steps = 200;
-  c.steps = 5000;
+  std::tie(c.seed, c.walkers, c.ensembles, c.warmup_steps, c.steps, c.threads) =
+      std::tuple(seed, walkers, ensembles, warmup, steps, threads);
+  return c;
+}
+
+SamplerConfig slide_config(unsigned threads) {
+  SamplerConfig c = config(20240615, 32, 4, 200, 5000, threads);
   c.init.kind = InitKind::Prior;  // dispersed over [5, 40]: the ensembles start apart
-  c.threads = threads;
   c.names = {"speed_mps"};
   c.scenario_sha256 = "slide";
   return c;
@@ -389,16 +395,10 @@ TEST(EnsembleSampler, IsAffineInvariantOnACorrelatedGaussian) {
   Stream rng(stream_key(5, 0, 0, 0));
   for (double& v : z) v = sample_uniform(rng, -1.0, 1.0);
   for (std::size_t w = 0; w < K * W; ++w) g.map(&z[3 * w], &y[3 * w]);
-  SamplerConfig c;
-  c.seed = 99;
-  c.walkers = W;
-  c.ensembles = K;
   // 100 steps: the ensemble's dynamics amplify a difference in the last bit by ~4 % a step (a
   // difference of 4e-13 after 1 step grew to 7e-9 after 250 and to O(1) after 500), so only a short
   // run can be compared draw by draw; within it every decision must be the same.
-  c.warmup_steps = 0;
-  c.steps = 100;
-  c.threads = 2;
+  SamplerConfig c = config(99, W, K, 0, 100, 2);
   c.init.kind = InitKind::Given;
   c.init.given = z;
   const PosteriorPart ps = run_sampler(gaussian_target(standard), c);
@@ -451,13 +451,7 @@ TEST(EnsembleSampler, BoundsRejectWithoutEvaluatingAndFailuresAreRejectedNotPena
     if (x[0] < 0.0 || x[0] > 2.0) ++outside;
     return Evaluation{-0.5 * x[0] * x[0], true};
   };
-  SamplerConfig c;
-  c.seed = 3;
-  c.walkers = 16;
-  c.ensembles = 4;
-  c.warmup_steps = 200;
-  c.steps = 3000;
-  c.threads = 2;
+  SamplerConfig c = config(3, 16, 4, 200, 3000, 2);
   const PosteriorPart pb = run_sampler(box, c);
   const Summary sb = summarise_parameter(pb, 0);
   EXPECT_NEAR(sb.mean, 0.7228040, 4.0 * sb.mcse_mean);  // measured 0.72762 ± 0.00578
@@ -599,13 +593,7 @@ double share_right(const PosteriorPart& p, double* mcse) {
 
 TEST(EnsembleSampler, ModeJumpsGiveTheModesTheirWeights) {
   const Target t = two_modes();
-  SamplerConfig cfg;
-  cfg.seed = 7;
-  cfg.walkers = 32;
-  cfg.ensembles = 4;
-  cfg.warmup_steps = 500;
-  cfg.steps = 1500;
-  cfg.threads = 2;
+  SamplerConfig cfg = config(7, 32, 4, 500, 1500, 2);
   cfg.def.mode_jump_fraction = 0.1;
   double mcse = 0.0;
   const double with = share_right(run_sampler(t, cfg), &mcse);

@@ -360,15 +360,21 @@ TEST(MonteCarlo, PaperComparisonAt1e5Trials) {
   }
 }
 
+// EDR A's Δv_x extents of the paper's run with the EDR position offsets along `axes`, against the
+// paper's +0.90 −0.97 mph.
+void expect_paper_edr_a_dvx_extents(scenario::EdrAxes axes) {
+  const McResult r = paper_run(axes);
+  const RunResult& a = run_of(r, "A");
+  expect_extent(plus(a, kDvX) / kMph, 0.90, "A dv_x +");
+  expect_extent(minus(a, kDvX) / kMph, 0.97, "A dv_x −");
+}
+
 // Known failure (docs/paper-errata.md): EDR A's Δv_x extents along the vehicle's axes are
 // +0.54 −0.61 mph against the paper's +0.90 −0.97 (40 % and 38 % short). The module's axes give
 // them (+0.88 −0.96, PaperComparisonModuleAxes) but then B's and C's Δv_x and D's Δv_y do not
 // reproduce (DISABLED_PaperOtherExtentsAlongTheModuleAxes).
 TEST(MonteCarlo, DISABLED_PaperEdrADvxExtentsAlongTheVehicleAxes) {
-  const McResult r = paper_run(scenario::EdrAxes::Vehicle);
-  const RunResult& a = run_of(r, "A");
-  expect_extent(plus(a, kDvX) / kMph, 0.90, "A dv_x +");
-  expect_extent(minus(a, kDvX) / kMph, 0.97, "A dv_x −");
+  expect_paper_edr_a_dvx_extents(scenario::EdrAxes::Vehicle);
 }
 
 // Known failure (docs/paper-errata.md): the upper closing-speed extents are 21-31 % below the
@@ -383,10 +389,7 @@ TEST(MonteCarlo, DISABLED_PaperUpperClosingSpeedExtents) {
 // i.e. the Chevy's y for these modules): EDR A's Δv_x extents reproduce (measured +0.88 −0.96
 // against +0.90 −0.97).
 TEST(MonteCarlo, PaperComparisonModuleAxes) {
-  const McResult r = paper_run(scenario::EdrAxes::Module);
-  const RunResult& a = run_of(r, "A");
-  expect_extent(plus(a, kDvX) / kMph, 0.90, "A dv_x +");
-  expect_extent(minus(a, kDvX) / kMph, 0.97, "A dv_x −");
+  expect_paper_edr_a_dvx_extents(scenario::EdrAxes::Module);
 }
 
 // Known failure (docs/paper-errata.md): along the module's axes the extents of B, C and D do not

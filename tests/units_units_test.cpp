@@ -8,7 +8,9 @@
 #include <initializer_list>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace crashfit::units {
@@ -30,6 +32,16 @@ double si(std::string_view text, Dimension d) {
   EXPECT_TRUE(r.ok()) << text << ": " << r.message;
   EXPECT_EQ(r.quantity.dimension, d) << text;
   return r.quantity.value_si;
+}
+
+// Parses `text` as a `d` (nullopt: as any quantity, parse_quantity), expects it to fail with `f`
+// and its message to contain each of `parts`; returns the result for further checks.
+ParseResult expect_failure(std::string_view text, std::optional<Dimension> d, ParseFailure f,
+                           std::initializer_list<std::string_view> parts) {
+  const ParseResult r = d ? parse_as(text, *d) : parse_quantity(text);
+  EXPECT_EQ(r.failure, f) << '"' << text << '"';
+  for (const std::string_view part : parts) EXPECT_TRUE(contains(r.message, std::string(part))) << r.message;
+  return r;
 }
 
 const std::vector<Dimension> kDimensional = {
@@ -331,15 +343,9 @@ TEST(UnitsSyntax, NotFinite) {
     EXPECT_FALSE(r.message.empty());
     EXPECT_TRUE(contains(r.message, "expected")) << r.message;
   }
-  const ParseResult r = parse_as("inf mph", Dimension::Speed);
-  EXPECT_EQ(r.failure, ParseFailure::NotFinite);
-  EXPECT_TRUE(contains(r.message, "not finite")) << r.message;
-  EXPECT_TRUE(contains(r.message, "expected a speed in one of: m/s, km/h, kph, mph, ft/s, fps"))
-      << r.message;
-  const ParseResult big = parse_as("1e400 m", Dimension::Length);
-  EXPECT_EQ(big.failure, ParseFailure::NotFinite);
-  EXPECT_TRUE(contains(big.message, "\"1e400\"")) << big.message;
-  EXPECT_TRUE(contains(big.message, "expected a length")) << big.message;
+  expect_failure("inf mph", Dimension::Speed, ParseFailure::NotFinite,
+                 {"not finite", "expected a speed in one of: m/s, km/h, kph, mph, ft/s, fps"});
+  expect_failure("1e400 m", Dimension::Length, ParseFailure::NotFinite, {"\"1e400\"", "expected a length"});
 }
 
 TEST(UnitsSyntax, FiniteNumberThatOverflowsInSiIsRejected) {
@@ -390,33 +396,23 @@ TEST(UnitsFailures, NoUnit) {
 }
 
 TEST(UnitsFailures, NumberRunIntoUnitSaysHowToWriteIt) {
-  const ParseResult r = parse_as("12mph", Dimension::Speed);
-  EXPECT_EQ(r.failure, ParseFailure::NoUnit);
-  EXPECT_TRUE(contains(r.message, "write \"12 mph\"")) << r.message;
-  EXPECT_TRUE(contains(r.message, "expected a speed in one of:")) << r.message;
+  expect_failure("12mph", Dimension::Speed, ParseFailure::NoUnit, {"write \"12 mph\"", "expected a speed in one of:"});
   EXPECT_EQ(parse_quantity("-7.5ft").failure, ParseFailure::NoUnit);
   // Not a known unit after the digits: just not a number.
   EXPECT_EQ(parse_quantity("12mps").failure, ParseFailure::NoNumber);
 }
 
 TEST(UnitsFailures, UnknownUnitListsTheExpectedUnits) {
-  const ParseResult r = parse_as("27 mps", Dimension::Speed);
-  EXPECT_EQ(r.failure, ParseFailure::UnknownUnit);
-  EXPECT_EQ(r.message,
+  EXPECT_EQ(expect_failure("27 mps", Dimension::Speed, ParseFailure::UnknownUnit, {}).message,
             "unknown unit \"mps\" in \"27 mps\" (did you mean \"m/s\"?); expected a speed in one of: m/s, km/h, "
             "kph, mph, ft/s, fps");
-  const ParseResult any = parse_quantity("27 furlongs");
-  EXPECT_EQ(any.failure, ParseFailure::UnknownUnit);
-  EXPECT_TRUE(contains(any.message, "\"furlongs\"")) << any.message;
-  EXPECT_TRUE(contains(any.message, "expected")) << any.message;
+  expect_failure("27 furlongs", std::nullopt, ParseFailure::UnknownUnit, {"\"furlongs\"", "expected"});
   EXPECT_EQ(parse_quantity("15 %").failure, ParseFailure::UnknownUnit);
   EXPECT_EQ(parse_quantity("3 ft / s").failure, ParseFailure::UnknownUnit);
 }
 
 TEST(UnitsFailures, UnitsAreCaseSensitiveWithAHint) {
-  const ParseResult r = parse_as("27 MPH", Dimension::Speed);
-  EXPECT_EQ(r.failure, ParseFailure::UnknownUnit);
-  EXPECT_TRUE(contains(r.message, "did you mean \"mph\"?")) << r.message;
+  expect_failure("27 MPH", Dimension::Speed, ParseFailure::UnknownUnit, {"did you mean \"mph\"?"});
   EXPECT_EQ(parse_as("3 kn", Dimension::Force).failure, ParseFailure::UnknownUnit);
   EXPECT_EQ(parse_as("3 KG", Dimension::Mass).failure, ParseFailure::UnknownUnit);
   EXPECT_EQ(parse_as("3 n", Dimension::Force).failure, ParseFailure::UnknownUnit);
@@ -485,15 +481,10 @@ TEST(UnitsDimensionless, BareNumbersOnly) {
   EXPECT_EQ(parse_as(" -0.2 ", Dimension::Dimensionless).quantity.value_si, -0.2);
   EXPECT_EQ(parse_as("1e-2", Dimension::Dimensionless).quantity.value_si, 0.01);
 
-  const ParseResult with_unit = parse_as("0.15 m", Dimension::Dimensionless);
-  EXPECT_EQ(with_unit.failure, ParseFailure::WrongDimension);
-  EXPECT_TRUE(contains(with_unit.message, "is a length")) << with_unit.message;
-  EXPECT_TRUE(contains(with_unit.message, "expected a bare number with no unit"))
-      << with_unit.message;
+  expect_failure("0.15 m", Dimension::Dimensionless, ParseFailure::WrongDimension,
+                 {"is a length", "expected a bare number with no unit"});
   // "%" is not a unit: a fraction is written as a bare number.
-  const ParseResult percent = parse_as("15 %", Dimension::Dimensionless);
-  EXPECT_EQ(percent.failure, ParseFailure::WrongDimension);
-  EXPECT_TRUE(contains(percent.message, "expected a bare number")) << percent.message;
+  expect_failure("15 %", Dimension::Dimensionless, ParseFailure::WrongDimension, {"expected a bare number"});
 
   EXPECT_EQ(parse_as("nan", Dimension::Dimensionless).failure, ParseFailure::NotFinite);
   EXPECT_EQ(parse_as("high", Dimension::Dimensionless).failure, ParseFailure::NoNumber);

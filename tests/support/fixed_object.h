@@ -1,8 +1,11 @@
 #pragma once
 // Test support: a one-vehicle scenario whose [impact] is with a fixed object ([impact.object]),
 // as TOML text with the object's table and the impact's keys passed in, so each test states the
-// geometry it checks. The car is a made-up mid-size sedan (test data, not a cited vehicle): its
-// rectangle runs from x = +2.0 m (front bumper) to −2.8 m, y = ±0.9 m, the CG at the origin of B.
+// geometry it checks. The car is a made-up mid-size sedan (test data, not a cited vehicle; its
+// table is tests/support/fixed_object_car.toml): its rectangle runs from x = +2.0 m (front bumper)
+// to −2.8 m, y = ±0.9 m, the CG at the origin of B. Needs CRASHFIT_SOURCE_DIR (tests/CMakeLists.txt).
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "scenario/scenario.h"
@@ -13,36 +16,20 @@ namespace crashfit::test {
 inline constexpr double kCarMass_kg = 1500.0, kCarYawInertia_kgm2 = 2500.0;
 inline constexpr double kCarFront_m = 2.0, kCarRear_m = -2.8, kCarHalfWidth_m = 0.9;
 
+// [scenario] and the car's [[vehicles]] table (tests/support/fixed_object_car.toml) as text, from
+// the first table on: the file's leading comment is left out, so that the scenario's line numbers
+// count from its [scenario] line.
+inline std::string car_text() {
+  std::ifstream f(std::string(CRASHFIT_SOURCE_DIR) + "/tests/support/fixed_object_car.toml");
+  const std::string text{std::istreambuf_iterator<char>(f), {}};
+  return text.substr(text.find("\n[scenario]\n") + 1);
+}
+
 // `impact_keys` go into [impact] (model, friction, centroid_1, normal ...), `motion` is the body of
 // [impact.motion_1], `object` the body of [impact.object]; `extra` is appended (evidence, fit).
 inline std::string object_scenario_text(const std::string& impact_keys, const std::string& motion,
                                         const std::string& object, const std::string& extra = "") {
-  return R"([scenario]
-name = "test: a car into a fixed object"
-units = "si"
-seed = 16
-
-[[vehicles]]
-id = "car"
-name = "test sedan"
-mass = "1500 kg"
-length = "4.8 m"
-wheelbase = "2.7 m"
-cg_to_front_axle = "1.1 m"
-front_bumper_to_cg = "2.0 m"
-width = "1.8 m"
-track_front = "1.55 m"
-track_rear = "1.55 m"
-cg_height = "0.55 m"
-yaw_inertia = "2500 kg*m^2"
-
-[vehicles.wheels]
-front_left = "free"
-front_right = "free"
-rear_left = "free"
-rear_right = "free"
-
-[impact]
+  return car_text() + R"([impact]
 vehicle_1 = "car"
 restitution = 0.1
 )" + impact_keys + "\n[impact.motion_1]\n" + motion + "\n[impact.object]\n" + object +
