@@ -43,12 +43,10 @@ target_precompile_headers(crashfit_test_pch PRIVATE
   <gtest/gtest.h> <Eigen/Core> <algorithm> <array> <cmath> <cstdio> <cstdlib> <limits> <numbers> <optional>
   <random> <sstream> <string> <vector>)
 
+include(${PROJECT_SOURCE_DIR}/cmake/module_program.cmake)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src IN LISTS test_sources)
-  get_filename_component(name ${src} NAME_WE)
-  string(REGEX MATCH "^[a-z0-9]+" module ${name})
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE crashfit_${module} GTest::gtest_main)
+  crashfit_module_program(${src} GTest::gtest_main name module)
   # A test is part of its module: it may test the module's internal sources (<module>/src/).
   if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/src)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/${module}/src)
