@@ -115,7 +115,7 @@ void check_on_body(const Messages& m, const VehicleDef& v, const Body& b, const 
   const double out = outside_body(b, r_m);
   if (!(out > def.on_body_tolerance_m)) return;
   const std::string U = m.ground_unit(key);
-  m.fail(m.at(key, line), what + " at " + m.written(key, "(" + num(r_m.x(), U) + ", " + q(r_m.y(), U) + ")") +
+  m.fail(m.at(key, line), what + " at " + m.written(key, point_text(r_m, U)) +
                               " lies outside vehicle " + quoted(v.id) + ": " + q(out, U) + " beyond its body, which spans " +
                               span_text(b, U) +
                               "; a position on a vehicle is measured from its CG, x forward and y to the right");
@@ -209,8 +209,8 @@ void check_centroid(const Messages& m, const Scenario& s, const VehicleDef& v, c
   const InputLocation where = ref ? ref->where : m.at(key, s.impact->where.line);
   const std::string U = ref ? std::string(units::body_length_unit(s.display)) : m.ground_unit(key);
   const std::string shown =
-      ref ? "(" + num(r_P.x(), U) + ", " + q(r_P.y(), U) + ") from crush profile " + quoted(ref->label)
-          : m.written(key, "(" + num(r_P.x(), U) + ", " + q(r_P.y(), U) + ")");
+      ref ? point_text(r_P, U) + " from crush profile " + quoted(ref->label)
+          : m.written(key, point_text(r_P, U));
   const std::string who = key.substr(key.rfind('.') + 1) + " " + shown;
   const double outside = outside_body(b, r_P);
   if (outside > def.centroid_outside_m) {

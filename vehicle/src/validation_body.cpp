@@ -11,6 +11,16 @@
 
 namespace crashfit::vehicle::checks {
 
+// Appended piece by piece: GCC 12 reports its false positive -Wrestrict (bug 105329) at
+// "(" + std::string&& here.
+std::string point_text(const Vec2& p, const std::string& unit) {
+  std::string text = "(";
+  text += num(p.x(), unit);
+  text += ", ";
+  text += q(p.y(), unit);
+  return text + ")";
+}
+
 Body body_of(const VehicleDef& v) {
   Body b;
   if (v.front_bumper_to_cg_m) {

@@ -64,6 +64,8 @@ struct Messages {
 inline std::string q(double si, const std::string& unit) { return units::format_quantity(si, unit); }
 inline std::string num(double si, const std::string& unit) { return units::format_number(units::from_si(si, unit)); }
 inline std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+// "(-7.8, -1.5 ft)": a point of the vehicle frame in `unit`, for messages.
+std::string point_text(const Vec2& p, const std::string& unit);
 
 // ---------------------------------------------------------------------------------------------
 // The body of a vehicle
