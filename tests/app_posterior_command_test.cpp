@@ -97,7 +97,9 @@ TEST(PosteriorCommand, EdrDvTargetTakesItsSigmaFromTheMonteCarlo) {
       ++edr_rows;
       EXPECT_GT(p["sigma"].get<double>(), 0.0);
     }
-    if (p["target"] == "buick.speed") EXPECT_NEAR(p["sigma"].get<double>(), 3 * 0.44704, 1e-12);  // sigma, not the tolerance
+    if (p["target"] == "buick.speed") {
+      EXPECT_NEAR(p["sigma"].get<double>(), 3 * 0.44704, 1e-12);  // sigma, not the tolerance
+    }
   }
   EXPECT_EQ(edr_rows, 2);  // x and y
   std::filesystem::remove(path);
