@@ -14,7 +14,10 @@
 #include "app/command.h"
 #include "app/version.h"
 #include "report/cuts_report.h"
+#include "report/mc_histogram.h"
+#include "report/mc_json.h"
 #include "report/mc_report.h"
+#include "uncertainty/mc_shard.h"
 #include "uncertainty/monte_carlo.h"
 
 namespace crashfit::app {
@@ -172,7 +175,7 @@ int run_mc(const McOptions& o, std::ostream& out, std::ostream& err) {
   }
   const uncertainty::McResult r = uncertainty::run_monte_carlo(s, cfg);
   if (sharded) {
-    out << report::mc_partial_json(r, kVersion).dump() << "\n";
+    out << uncertainty::mc_partial_json(r, kVersion).dump() << "\n";
     if (r.stopped_by_time_budget) {
       err << "crashfit: warning: the time budget ran out after " << (r.end - r.begin) << " of this shard's trials; "
           << "`crashfit merge` will refuse this part\n";
@@ -196,7 +199,7 @@ int run_merge(const MergeOptions& o, std::ostream& out, std::ostream& err) {
       throw InputError({path, 0, ""},
                        std::string("not JSON (expected a partial result of `crashfit mc --shard`): ") + e.what());
     }
-    parts.push_back(report::mc_from_partial_json(j, path, kVersion));
+    parts.push_back(uncertainty::mc_from_partial_json(j, path, kVersion));
   }
   const uncertainty::McResult r = uncertainty::merge_shards(parts, o.parts);
   const units::DisplaySystem display =

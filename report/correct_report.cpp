@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "geom/angle.h"
+#include "report/provenance.h"
 #include "report/table.h"
 #include "report/vehicles_report.h"
 
@@ -19,16 +20,6 @@ using units::DisplaySystem;
 using units::kRadToDeg;
 using units::wrap_deg;
 
-// Values in display units, with the unit's name for column headers.
-struct Display {
-  DisplaySystem sys;
-  std::string unit(Dimension d) const { return std::string(units::display_unit(d, sys)); }
-  double conv(double si, Dimension d) const { return units::from_si(si, units::display_unit(d, sys)); }
-  std::string num(double si, Dimension d, int decimals) const { return fixed(conv(si, d), decimals); }
-  std::string vec(const Vec2& si, Dimension d, int decimals) const {
-    return "(" + num(si.x(), d, decimals) + ", " + num(si.y(), d, decimals) + ")";
-  }
-};
 
 // Short, fine lengths: inches in US units, centimetres in SI.
 std::string short_length(const Display& d, double m) {
@@ -45,8 +36,6 @@ std::string status_name(CorrectionStatus s) {
   }
   return "?";
 }
-
-nlohmann::json jvec(const Vec2& v) { return nlohmann::json::array({v.x(), v.y()}); }
 
 // Where the R0 line crosses the vehicle's centre line (y = 0): r_P·r_A = −k² with r_Ay = 0.
 std::optional<double> centreline_crossing_x(const edr::R0Line& l) {
@@ -235,9 +224,7 @@ nlohmann::json correct_json(const scenario::Scenario& s, const edr::ScenarioCorr
                             const edr::CorrectionDef& def, const std::string& version) {
   using nlohmann::json;
   const scenario::ImpactDef& imp = *s.impact;
-  json j;
-  j["crashfit_version"] = version;
-  j["scenario"] = {{"name", s.name}, {"file", s.file}};
+  json j = provenance_json(version, s.name, s.file);
   j["correction_thresholds"] = {{"singular_det_R", def.singular_det_R}, {"warn_det_R", def.warn_det_R}};
   json vehicles = json::array();
   for (int i = 0; i < 2; ++i) {
@@ -250,7 +237,7 @@ nlohmann::json correct_json(const scenario::Scenario& s, const edr::ScenarioCorr
                         {"yaw_inertia_kgm2", in.value_kgm2},
                         {"yaw_inertia_source", in.source == vehicle::InertiaSource::Given ? "given" : "macinnis_estimate"},
                         {"spec", spec_provenance_json(*v)},
-                        {"impulse_centroid_m", jvec(i == 0 ? imp.r_1P_m : imp.r_2P_m)}});
+                        {"impulse_centroid_m", json_vec(i == 0 ? imp.r_1P_m : imp.r_2P_m)}});
   }
   j["vehicles"] = vehicles;
   j["heading_2_in_1_rad"] = imp.heading_2_in_1_rad;
@@ -266,8 +253,8 @@ nlohmann::json correct_json(const scenario::Scenario& s, const edr::ScenarioCorr
            {"other_vehicle", e.other->id},
            {"remark", e.edr->remark},
            {"status", status_name(e.result.status)},
-           {"position_m", jvec(e.edr->r_BA_m)},
-           {"dv_reading_mps", jvec(e.edr->dv_A_B_mps)},
+           {"position_m", json_vec(e.edr->r_BA_m)},
+           {"dv_reading_mps", json_vec(e.edr->dv_A_B_mps)},
            {"R", json::array({R(0, 0), R(0, 1), R(1, 0), R(1, 1)})},
            {"det_R", e.result.det_R},
            {"distance_to_r0_line_m", e.result.distance_to_r0_line_m}};
@@ -277,22 +264,22 @@ nlohmann::json correct_json(const scenario::Scenario& s, const edr::ScenarioCorr
                               "closing_speed_mps", "sensitivity", "r0_point_m", "pre_impact_speeds_mps"};
     for (const char* key : computed) x[key] = nullptr;
     if (const auto& k = e.result.corrected) {
-      x["dv_cg_mps"] = jvec(k->dv_1_mps);
+      x["dv_cg_mps"] = json_vec(k->dv_1_mps);
       x["dv_cg_magnitude_mps"] = k->dv_1_mag_mps;
       x["domega_radps"] = k->domega_1_radps;
       x["pdof_deg"] = wrap_deg(k->pdof_1_rad);
       x["pdof_clock"] = geom::pdof_clock(k->pdof_1_rad);
       x["lever_arm_m"] = k->lever_arm_1_m;
       x["gamma"] = json::array({k->gamma_1, k->gamma_2});
-      x["other_dv_mps"] = jvec(k->dv_2_mps);
+      x["other_dv_mps"] = json_vec(k->dv_2_mps);
       x["other_domega_radps"] = k->domega_2_radps;
       x["other_pdof_deg"] = wrap_deg(k->pdof_2_rad);
       x["other_lever_arm_m"] = k->lever_arm_2_m;
       x["closing_speed_pdof_mps"] = k->closing_speed_pdof_mps;
       x["closing_speed_pdof_one_dv_mps"] = k->closing_speed_pdof_one_dv_mps;
       if (e.closing_speed_mps) x["closing_speed_mps"] = *e.closing_speed_mps;
-      x["sensitivity"] = jvec(k->sensitivity);
-      if (e.r0_point_m) x["r0_point_m"] = jvec(*e.r0_point_m);
+      x["sensitivity"] = json_vec(k->sensitivity);
+      if (e.r0_point_m) x["r0_point_m"] = json_vec(*e.r0_point_m);
       if (e.pre_impact_speeds) {
         x["pre_impact_speeds_mps"] = {{imp.vehicle_1, e.pre_impact_speeds->speed_1_mps},
                                       {imp.vehicle_2, e.pre_impact_speeds->speed_2_mps}};
@@ -305,13 +292,13 @@ nlohmann::json correct_json(const scenario::Scenario& s, const edr::ScenarioCorr
   json r0 = json::array();
   for (const auto& r : c.r0) {
     json x{{"vehicle", r.vehicle->id},
-           {"point_m", jvec(r.line.point_m)},
-           {"direction", jvec(r.line.direction)},
+           {"point_m", json_vec(r.line.point_m)},
+           {"direction", json_vec(r.line.direction)},
            {"centreline_crossing_x_m", nullptr},
            {"r0_point_m", nullptr},
            {"r0_point_basis", r.point_basis}};
     if (const auto xc = centreline_crossing_x(r.line)) x["centreline_crossing_x_m"] = *xc;
-    if (r.point_m) x["r0_point_m"] = jvec(*r.point_m);
+    if (r.point_m) x["r0_point_m"] = json_vec(*r.point_m);
     r0.push_back(x);
   }
   j["r0"] = r0;

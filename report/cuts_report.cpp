@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "report/provenance.h"
 #include "report/table.h"
 #include "uncertainty/corridor.h"
 
@@ -96,9 +97,7 @@ std::string cuts_table(const uncertainty::CutsResult& r, DisplaySystem d, const 
 }
 
 json cuts_json(const uncertainty::CutsResult& r, const std::string& version) {
-  json j;
-  j["crashfit_version"] = version;
-  j["scenario"] = {{"name", r.scenario_name}, {"file", r.scenario_file}, {"sha256", r.scenario_sha256}};
+  json j = provenance_json(version, r.scenario_name, r.scenario_file, r.scenario_sha256);
   j["seed"] = r.seed;
   j["samples"] = r.samples;
   j["threads"] = r.threads;
@@ -185,9 +184,7 @@ std::string weighted_table(const uncertainty::WeightedResult& r, DisplaySystem d
 }
 
 json weighted_json(const uncertainty::WeightedResult& r, const std::string& version) {
-  json j;
-  j["crashfit_version"] = version;
-  j["scenario"] = {{"name", r.scenario_name}, {"file", r.scenario_file}, {"sha256", r.scenario_sha256}};
+  json j = provenance_json(version, r.scenario_name, r.scenario_file, r.scenario_sha256);
   j["seed"] = r.seed;
   j["trials"] = r.trials;
   j["threads"] = r.threads;

@@ -7,6 +7,7 @@
 #include "edr/scenario_correction.h"
 #include "geom/sha256.h"
 #include "report/markup.h"
+#include "report/provenance.h"
 #include "report/table.h"
 
 namespace crashfit::report {
@@ -16,8 +17,6 @@ namespace {
 using units::Dimension;
 
 using units::kRadToDeg;
-
-nlohmann::json jvec(const Vec2& v) { return nlohmann::json::array({v.x(), v.y()}); }
 
 const char* global_name(scenario::FitGlobalAlgorithm a) {
   switch (a) {
@@ -51,24 +50,6 @@ std::string si_suffix(Dimension d) {
     default: return "";
   }
 }
-
-struct Display {
-  units::DisplaySystem sys;
-  std::string unit(Dimension d) const {
-    if (d == Dimension::Angle) return "deg";
-    if (d == Dimension::AngularRate) return "deg/s";
-    return std::string(units::display_unit(d, sys));
-  }
-  double value(double si, Dimension d) const {
-    if (d == Dimension::Dimensionless) return si;
-    return units::from_si(si, unit(d));
-  }
-  std::string fmt(double si, Dimension d, int decimals) const { return fixed(value(si, d), decimals); }
-  std::string with_unit(Dimension d) const {
-    const std::string u = unit(d);
-    return u.empty() ? "" : " (" + u + ")";
-  }
-};
 
 }  // namespace
 
@@ -260,8 +241,8 @@ std::string fit_table(const optimizer::FitProblem& p, const optimizer::FitResult
   for (const auto& t : r.best.targets) {
     for (std::size_t j = 0; j < t.residuals.size(); ++j) {
       const auto& q = t.residuals[j];
-      tt.rows.push_back({j == 0 ? t.name : "", q.name + d.with_unit(q.dimension), d.fmt(q.simulated, q.dimension, 2),
-                         d.fmt(q.documented, q.dimension, 2), d.fmt(q.tolerance, q.dimension, 2), fixed(q.scaled, 3),
+      tt.rows.push_back({j == 0 ? t.name : "", q.name + d.with_unit(q.dimension), d.num(q.simulated, q.dimension, 2),
+                         d.num(q.documented, q.dimension, 2), d.num(q.tolerance, q.dimension, 2), fixed(q.scaled, 3),
                          j == 0 ? fixed(t.objective, 4) : ""});
     }
   }
@@ -283,11 +264,11 @@ std::string fit_table(const optimizer::FitProblem& p, const optimizer::FitResult
            {},
            {false, false, true, true, true, true, true, false}};
   for (const auto& c : cross) {
-    auto pair = [&](const Vec2& v) { return "(" + d.fmt(v.x(), Dimension::Speed, 2) + ", " + d.fmt(v.y(), Dimension::Speed, 2) + ")"; };
+    auto pair = [&](const Vec2& v) { return d.vec(v, Dimension::Speed, 2); };
     const bool has_dv = c.source.rfind("rate gyro", 0) != 0;
     ct.rows.push_back({c.vehicle, c.source, has_dv ? pair(c.dv_fit_B_mps) : "",
                        c.dv_measured_B_mps ? pair(*c.dv_measured_B_mps) : "",
-                       c.dv_measured_B_mps ? d.fmt((c.dv_fit_B_mps - *c.dv_measured_B_mps).norm(), Dimension::Speed, 2) : "",
+                       c.dv_measured_B_mps ? d.num((c.dv_fit_B_mps - *c.dv_measured_B_mps).norm(), Dimension::Speed, 2) : "",
                        fixed(c.domega_fit_radps * kRadToDeg, 1),
                        c.domega_measured_radps ? fixed(*c.domega_measured_radps * kRadToDeg, 1) : "", c.note});
   }
@@ -299,9 +280,7 @@ nlohmann::json fit_json(const optimizer::FitProblem& p, const optimizer::FitResu
                         const std::string& version) {
   using nlohmann::json;
   const auto& o = r.options;
-  json j;
-  j["crashfit_version"] = version;
-  j["scenario"] = {{"name", p.base.name}, {"file", p.base.file}, {"sha256", geom::sha256_hex(p.base.text)}};
+  json j = provenance_json(version, p.base.name, p.base.file, geom::sha256_hex(p.base.text));
   j["seed"] = r.seed;
   j["status"] = fit_status(r);
   const optimizer::CrossCheckIndependence ind = optimizer::cross_check_independence(p);
@@ -392,9 +371,9 @@ nlohmann::json fit_json(const optimizer::FitProblem& p, const optimizer::FitResu
   j["objective_by_target"] = by_target;
   json cc = json::array();
   for (const auto& c : cross) {
-    json row{{"vehicle", c.vehicle}, {"source", c.source}, {"edr", c.edr}, {"dv_fit_mps", jvec(c.dv_fit_B_mps)},
+    json row{{"vehicle", c.vehicle}, {"source", c.source}, {"edr", c.edr}, {"dv_fit_mps", json_vec(c.dv_fit_B_mps)},
              {"domega_fit_radps", c.domega_fit_radps}, {"note", c.note}};
-    row["dv_edr_mps"] = c.dv_measured_B_mps ? jvec(*c.dv_measured_B_mps) : json(nullptr);
+    row["dv_edr_mps"] = c.dv_measured_B_mps ? json_vec(*c.dv_measured_B_mps) : json(nullptr);
     row["diff_mps"] = c.dv_measured_B_mps ? json((c.dv_fit_B_mps - *c.dv_measured_B_mps).norm()) : json(nullptr);
     row["domega_measured_radps"] = c.domega_measured_radps ? json(*c.domega_measured_radps) : json(nullptr);
     cc.push_back(row);

@@ -16,6 +16,7 @@
 #include "report/correct_report.h"
 #include "report/impact_report.h"
 #include "report/markup.h"
+#include "report/mc_report.h"
 #include "report/simulate_report.h"
 #include "report/table.h"
 #include "report/vehicles_report.h"
@@ -42,17 +43,6 @@ const char* sliding_note(bool sliding, bool with_object) {
   return with_object ? " (sliding: capped by the vehicle-object friction)" : " (sliding: capped by the inter-vehicle friction)";
 }
 
-// Values in display units, with the unit's name for column headers.
-struct Display {
-  DisplaySystem sys;
-  std::string unit(Dimension d) const { return std::string(units::display_unit(d, sys)); }
-  std::string num(double si, Dimension d, int decimals) const {
-    return fixed(units::from_si(si, units::display_unit(d, sys)), decimals);
-  }
-  std::string vec(const Vec2& si, Dimension d, int decimals) const {
-    return "(" + num(si.x(), d, decimals) + ", " + num(si.y(), d, decimals) + ")";
-  }
-};
 
 // A report::Table as an HTML table; right-aligned columns get class "num".
 std::string html_table(const Table& t, const std::string& caption = "") {
@@ -695,7 +685,7 @@ std::string fit_section(const FitCase& f, const Display& d, const std::string& v
             "measured Δω (" + W + ")", "note"},
            {},
            {false, false, true, true, true, true, true, false}};
-  auto pair = [&](const Vec2& v) { return "(" + d.num(v.x(), Dimension::Speed, 2) + ", " + d.num(v.y(), Dimension::Speed, 2) + ")"; };
+  auto pair = [&](const Vec2& v) { return d.vec(v, Dimension::Speed, 2); };
   for (const auto& row : f.cross_check) {
     const bool has_dv = row.dv_measured_B_mps.has_value();
     ct.rows.push_back({row.vehicle, row.source, has_dv ? pair(row.dv_fit_B_mps) : "", has_dv ? pair(*row.dv_measured_B_mps) : "",

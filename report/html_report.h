@@ -40,7 +40,7 @@
 #include "optimizer/fit.h"
 #include "report/fit_report.h"
 #include "report/map_report.h"
-#include "report/mc_report.h"
+#include "report/mc_histogram.h"
 #include "report/plan_view.h"
 #include "scenario/scenario.h"
 #include "sim/event.h"

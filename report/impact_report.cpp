@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "report/provenance.h"
 #include "report/table.h"
 
 namespace crashfit::report {
@@ -13,18 +14,6 @@ using sim::Vec2;
 using units::Dimension;
 using units::DisplaySystem;
 
-struct Display {
-  DisplaySystem sys;
-  std::string unit(Dimension d) const { return std::string(units::display_unit(d, sys)); }
-  std::string num(double si, Dimension d, int decimals) const {
-    return fixed(units::from_si(si, units::display_unit(d, sys)), decimals);
-  }
-  std::string vec(const Vec2& si, Dimension d, int decimals) const {
-    return "(" + num(si.x(), d, decimals) + ", " + num(si.y(), d, decimals) + ")";
-  }
-};
-
-nlohmann::json jvec(const Vec2& v) { return nlohmann::json::array({v.x(), v.y()}); }
 
 using units::wrap_deg;
 
@@ -156,29 +145,27 @@ nlohmann::json impact_json(const scenario::Scenario& s, const sim::ImpactStage& 
                            const std::optional<edr::ScenarioCorrection>& edrs, const std::string& version) {
   using nlohmann::json;
   const sim::ImpactResult& r = st.result;
-  json j;
-  j["crashfit_version"] = version;
-  j["scenario"] = {{"name", s.name}, {"file", s.file}};
+  json j = provenance_json(version, s.name, s.file);
   j["status"] = sim::status_name(r.status);
   j["model"] = model_name(st.def.model);
   j["restitution"] = st.def.restitution;
   j["friction_cap"] = std::isinf(st.def.friction_cap) ? json(nullptr) : json(st.def.friction_cap);
-  j["impact_point_W_m"] = jvec(st.input.contact.p_W_m);
-  j["normal_W"] = jvec(st.input.contact.n_W);
+  j["impact_point_W_m"] = json_vec(st.input.contact.p_W_m);
+  j["normal_W"] = json_vec(st.input.contact.n_W);
   j["normal_source"] = st.normal_source;
   j["point_to_overlap_m"] = st.point_to_overlap_m ? json(*st.point_to_overlap_m) : json(nullptr);
-  j["closing_velocity_W_mps"] = jvec(r.v_rel_closing_W_mps);
+  j["closing_velocity_W_mps"] = json_vec(r.v_rel_closing_W_mps);
   j["closing_normal_mps"] = r.closing_n_mps;
   j["closing_tangential_mps"] = r.closing_t_mps;
   j["warnings"] = st.warnings;
   const bool ok = r.status == sim::ImpactStatus::Ok;
-  j["impulse_W_ns"] = ok ? jvec(r.impulse_W_ns) : json(nullptr);
+  j["impulse_W_ns"] = ok ? json_vec(r.impulse_W_ns) : json(nullptr);
   j["impulse_normal_ns"] = ok ? json(r.impulse_n_ns) : json(nullptr);
   j["impulse_tangential_ns"] = ok ? json(r.impulse_t_ns) : json(nullptr);
   j["impulse_ratio"] = ok ? json(r.impulse_ratio) : json(nullptr);
   j["critical_impulse_ratio"] = r.critical_ratio ? json(*r.critical_ratio) : json(nullptr);
   j["sliding"] = ok ? json(r.sliding) : json(nullptr);
-  j["separation_velocity_W_mps"] = ok ? jvec(r.v_rel_separation_W_mps) : json(nullptr);
+  j["separation_velocity_W_mps"] = ok ? json_vec(r.v_rel_separation_W_mps) : json(nullptr);
   j["separation_normal_mps"] = ok ? json(r.separation_n_mps) : json(nullptr);
   j["separation_tangential_mps"] = ok ? json(r.separation_t_mps) : json(nullptr);
   j["energy_loss_j"] = ok ? json(r.energy_lost_J) : json(nullptr);
@@ -189,19 +176,19 @@ nlohmann::json impact_json(const scenario::Scenario& s, const sim::ImpactStage& 
   for (int k = 0; k < sim::vehicle_count(st); ++k) {
     const sim::BodyImpact& b = body(st, k);
     json v{{"id", vehicle_k(st, k).id},
-           {"pre_r_W_m", jvec(states[k]->r_W_m)},
+           {"pre_r_W_m", json_vec(states[k]->r_W_m)},
            {"pre_heading_rad", states[k]->heading_rad},
-           {"pre_v_W_mps", jvec(states[k]->v_W_mps)},
+           {"pre_v_W_mps", json_vec(states[k]->v_W_mps)},
            {"pre_omega_radps", states[k]->yaw_rate_radps}};
     if (ok) {
-      v["impulse_W_ns"] = jvec(b.impulse_W_ns);
-      v["impulse_B_ns"] = jvec(b.impulse_B_ns);
-      v["dv_W_mps"] = jvec(b.dv_W_mps);
-      v["dv_B_mps"] = jvec(b.dv_B_mps);
+      v["impulse_W_ns"] = json_vec(b.impulse_W_ns);
+      v["impulse_B_ns"] = json_vec(b.impulse_B_ns);
+      v["dv_W_mps"] = json_vec(b.dv_W_mps);
+      v["dv_B_mps"] = json_vec(b.dv_B_mps);
       v["domega_radps"] = b.dyaw_rate_radps;
       v["pdof_deg"] = wrap_deg(b.pdof_rad);
       v["pdof_clock"] = b.pdof_clock;
-      v["v_post_W_mps"] = jvec(b.v_W_post_mps);
+      v["v_post_W_mps"] = json_vec(b.v_W_post_mps);
       v["omega_post_radps"] = b.yaw_rate_post_radps;
       v["energy_j"] = b.energy_J;
       v["ees_mps"] = b.ees_mps;
@@ -212,10 +199,10 @@ nlohmann::json impact_json(const scenario::Scenario& s, const sim::ImpactStage& 
   if (st.object != nullptr) {
     j["object"] = {{"name", st.object->name},
                    {"kind", object_kind(st.object->kind)},
-                   {"impact_point_B_m", jvec(st.r_1P_m)},
+                   {"impact_point_B_m", json_vec(st.r_1P_m)},
                    {"impact_point_source", st.point_source},
                    {"penetration_m", st.object_penetration_m ? json(*st.object_penetration_m) : json(nullptr)},
-                   {"impulse_W_ns", ok ? jvec(r.body_2.impulse_W_ns) : json(nullptr)}};
+                   {"impulse_W_ns", ok ? json_vec(r.body_2.impulse_W_ns) : json(nullptr)}};
   }
   json cross = json::array();
   if (edrs && ok) {
@@ -224,9 +211,9 @@ nlohmann::json impact_json(const scenario::Scenario& s, const sim::ImpactStage& 
       const sim::BodyImpact& b = e.vehicle == st.vehicle_1 ? r.body_1 : r.body_2;
       cross.push_back({{"edr", e.edr->id},
                        {"vehicle", e.vehicle->id},
-                       {"edr_dv_cg_mps", jvec(e.result.corrected->dv_1_mps)},
-                       {"simulated_dv_B_mps", jvec(b.dv_B_mps)},
-                       {"difference_mps", jvec(b.dv_B_mps - e.result.corrected->dv_1_mps)},
+                       {"edr_dv_cg_mps", json_vec(e.result.corrected->dv_1_mps)},
+                       {"simulated_dv_B_mps", json_vec(b.dv_B_mps)},
+                       {"difference_mps", json_vec(b.dv_B_mps - e.result.corrected->dv_1_mps)},
                        {"edr_domega_radps", e.result.corrected->domega_1_radps},
                        {"simulated_domega_radps", b.dyaw_rate_radps}});
     }

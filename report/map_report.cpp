@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "report/markup.h"
+#include "report/provenance.h"
 #include "report/table.h"
 #include "vehicle/outline.h"
 
@@ -16,13 +17,7 @@ namespace {
 using edr::Vec2;
 using units::Dimension;
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  return buf;
-}
-
-nlohmann::json jvec(const Vec2& v) { return nlohmann::json::array({v.x(), v.y()}); }
+std::string num(double v) { return svg_number(v, 1); }
 
 // Viridis (van der Walt & Smith, matplotlib's default colour map: perceptually uniform and
 // readable with the common colour-vision deficiencies), sampled at 0, 0.25, 0.5, 0.75, 1.
@@ -304,16 +299,14 @@ std::string map_table(const scenario::Scenario& s, const edr::MapTruth& truth, c
 nlohmann::json map_json(const scenario::Scenario& s, const edr::MapTruth& truth, const std::vector<edr::MapFigure>& figs,
                         const edr::PositionMapDef& def, const std::string& version) {
   using nlohmann::json;
-  json j;
-  j["crashfit_version"] = version;
-  j["scenario"] = {{"name", s.name}, {"file", s.file}};
+  json j = provenance_json(version, s.name, s.file);
   j["vehicle"] = {{"id", truth.vehicle->id},
                   {"k_sq_m2", truth.k_sq_m2},
-                  {"impulse_centroid_m", jvec(truth.r_P_m)},
+                  {"impulse_centroid_m", json_vec(truth.r_P_m)},
                   {"cg_to_front_axle_m", truth.vehicle->cg_to_front_axle_m}};
   j["truth"] = {{"accelerometer", truth.accelerometer->id},
                 {"frame", truth.accelerometer->frame == scenario::AccelFrame::Global ? "global" : "local"},
-                {"dv_cg_mps", jvec(truth.accelerometer->dv_mps)}};
+                {"dv_cg_mps", json_vec(truth.accelerometer->dv_mps)}};
   j["settings"] = {{"grid_step_m", def.grid_step_m}, {"singular_det_R", def.singular_det_R}};
   if (!figs.empty()) {
     const auto& g = figs.front().map.grid;
@@ -329,19 +322,19 @@ nlohmann::json map_json(const scenario::Scenario& s, const edr::MapTruth& truth,
            {"title", f.title},
            {"degradation", degradation_name(m.input.degradation)},
            {"corrections_added", m.input.add_corrections},
-           {"dv_cg_true_mps", jvec(m.input.dv_cg_true_mps)},
+           {"dv_cg_true_mps", json_vec(m.input.dv_cg_true_mps)},
            {"corridor", {{"threshold_mps", m.input.corridor.threshold_mps}, {"offset_mps", m.input.corridor.offset_mps},
                          {"upper_fraction", m.input.corridor.upper_fraction}}}};
     if (m.r0_line) {
-      x["r0_line"] = {{"point_m", jvec(m.r0_line->point_m)}, {"direction", jvec(m.r0_line->direction)}};
+      x["r0_line"] = {{"point_m", json_vec(m.r0_line->point_m)}, {"direction", json_vec(m.r0_line->direction)}};
       if (const auto c = centre_line_crossing(*m.r0_line)) x["r0_line"]["centre_line_crossing_x_m"] = *c;
     }
-    x["r0_point_m"] = m.r0_point_m ? jvec(*m.r0_point_m) : json(nullptr);
+    x["r0_point_m"] = m.r0_point_m ? json_vec(*m.r0_point_m) : json(nullptr);
     if (m.zero) {
       x["domega_radps"] = m.zero->domega_radps;
       x["zero_corridors"] = {{"dv_A_y_zero_x_range_m", {m.zero->x_lo_m, m.zero->x_hi_m}},
                              {"dv_A_x_zero_y_range_m", {m.zero->y_lo_m, m.zero->y_hi_m}}};
-      x["zero_box"] = {{"centre_m", jvec(m.zero->box_centre_m)}, {"side_m", m.zero->box_side_m}};
+      x["zero_box"] = {{"centre_m", json_vec(m.zero->box_centre_m)}, {"side_m", m.zero->box_side_m}};
     }
     const auto rows = [&](auto value) {
       json out = json::array();

@@ -28,11 +28,7 @@ struct Frame {
   double py(double y) const { return top + (y - min_y) * scale; }
 };
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
+std::string num(double v) { return svg_number(v, 2); }
 
 // For the playback layer's scale: enough digits that the script's placement agrees with the
 // drawing's to far below a pixel.

@@ -46,23 +46,6 @@ std::string no_draws_svg(const std::string& title) {
          xml_escape(title) + "</text>\n<text class=\"caption\" x=\"10\" y=\"42\" fill=\"#444\">no draws</text>\n</svg>\n";
 }
 
-// The helpers below exist file-local in other pictures (nice_step and tick_label in
-// mc_report.cpp and pulse_report.cpp, each with its own set of steps); these are minimal copies.
-
-// A 1-2-5 step giving about `n` intervals over `span` (> 0).
-double nice_step(double span, int n) {
-  const double raw = span / n;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0}) {
-    if (m * p >= raw) return m * p;
-  }
-  return 10.0 * p;
-}
-
-// Enough decimals to tell ticks `step` apart.
-int decimals_for(double step) { return std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9))); }
-
-
 // Characters of 12 px sans-serif in `width` px (a character averages under 0.54 of the font size,
 // as plan_view.cpp measures).
 std::size_t chars_in(double width) { return static_cast<std::size_t>(std::max(30.0, (width - 20.0) / (0.54 * kFontPx))); }

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "report/provenance.h"
 #include "report/table.h"
 
 namespace crashfit::report {
@@ -15,13 +16,7 @@ namespace {
 using edr::Vec2;
 using units::Dimension;
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  return buf;
-}
-
-nlohmann::json jvec(const Vec2& v) { return nlohmann::json::array({v.x(), v.y()}); }
+std::string num(double v) { return svg_number(v, 1); }
 
 // One panel: several series against time, with its own vertical range.
 struct Series {
@@ -125,24 +120,22 @@ std::string pulse_table(const scenario::Scenario& s, const PulseContext& c, cons
 nlohmann::json pulse_json(const scenario::Scenario& s, const PulseContext& c, const edr::PulseAnalysis& a,
                           const std::string& version) {
   using nlohmann::json;
-  json j;
-  j["crashfit_version"] = version;
-  j["scenario"] = {{"name", s.name}, {"file", s.file}};
+  json j = provenance_json(version, s.name, s.file);
   j["vehicle"] = c.vehicle->id;
-  j["edr"] = {{"id", c.edr->id}, {"position_m", jvec(c.edr->r_BA_m)}, {"mounting_yaw_rad", c.mounting_yaw_rad},
+  j["edr"] = {{"id", c.edr->id}, {"position_m", json_vec(c.edr->r_BA_m)}, {"mounting_yaw_rad", c.mounting_yaw_rad},
               {"mounting_from_scenario", c.mounting_from_scenario}};
   j["filter"] = {{"cfc_hz", c.def.cfc_hz}};
   j["samples"] = a.traces.t_s.size();
   j["duration_s"] = a.duration_s;
-  j["dv_local_mps"] = jvec(a.dv_local_mps);
-  const auto opt = [](const std::optional<Vec2>& v) { return v ? jvec(*v) : json(nullptr); };
+  j["dv_local_mps"] = json_vec(a.dv_local_mps);
+  const auto opt = [](const std::optional<Vec2>& v) { return v ? json_vec(*v) : json(nullptr); };
   j["dv_global_mps"] = opt(a.dv_global_mps);
   j["rotation_rad"] = a.rotation_rad ? json(*a.rotation_rad) : json(nullptr);
   j["domega_radps"] = a.domega_radps ? json(*a.domega_radps) : json(nullptr);
   j["dv_cg_continuous_mps"] = opt(a.dv_cg_continuous_mps);
   j["dv_cg_instantaneous_mps"] = opt(a.dv_cg_instantaneous_mps);
   j["dv_cg_closed_form_mps"] =
-      c.closed_form && c.closed_form->corrected ? jvec(c.closed_form->corrected->dv_1_mps) : json(nullptr);
+      c.closed_form && c.closed_form->corrected ? json_vec(c.closed_form->corrected->dv_1_mps) : json(nullptr);
   j["dv_cg_simulated_mps"] = opt(c.dv_cg_simulated_mps);
   j["synthetic_source"] = c.synthetic_source.empty() ? json(nullptr) : json(c.synthetic_source);
   return j;
@@ -225,14 +218,7 @@ bool table_row(double duration_s) {
 }
 
 // A round axis step: 1, 2, 2.5 or 5 times a power of ten, giving at most about `ticks` steps.
-double nice_step(double range, int ticks) {
-  const double raw = range / ticks;
-  const double e = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 2.5, 5.0}) {
-    if (m * e >= raw) return m * e;
-  }
-  return 10.0 * e;
-}
+double axis_step(double range, int ticks) { return nice_step(range, ticks, {1.0, 2.0, 2.5, 5.0}); }
 
 }  // namespace
 
@@ -293,9 +279,7 @@ std::string approximation_error_table(const scenario::Scenario& s, const Approxi
 nlohmann::json approximation_error_json(const scenario::Scenario& s, const ApproximationErrorContext& c,
                                         const std::string& version) {
   using nlohmann::json;
-  json j;
-  j["crashfit_version"] = version;
-  j["scenario"] = {{"name", s.name}, {"file", s.file}};
+  json j = provenance_json(version, s.name, s.file);
   j["vehicle"] = c.vehicle->id;
   j["edr"] = c.edr->id;
   j["pulse"] = {{"shape", sim::pulse_shape_name(c.def.shape)},
@@ -311,13 +295,13 @@ nlohmann::json approximation_error_json(const scenario::Scenario& s, const Appro
       pts.push_back({{"duration_s", p.duration_s},
                      {"rotation_rad", p.rotation_rad},
                      {"domega_radps", p.domega_radps},
-                     {"dv_cg_true_mps", jvec(p.dv_cg_true_mps)},
-                     {"dv_cg_instantaneous_mps", jvec(p.dv_cg_instantaneous_mps)},
-                     {"dv_cg_continuous_mps", jvec(p.dv_cg_continuous_mps)},
+                     {"dv_cg_true_mps", json_vec(p.dv_cg_true_mps)},
+                     {"dv_cg_instantaneous_mps", json_vec(p.dv_cg_instantaneous_mps)},
+                     {"dv_cg_continuous_mps", json_vec(p.dv_cg_continuous_mps)},
                      {"error_instantaneous_mps", p.error_instantaneous_mps},
                      {"error_continuous_mps", p.error_continuous_mps}});
     }
-    json e = {{"id", cv.edr->id}, {"position_m", jvec(cv.edr->r_BA_m)}, {"points", pts}};
+    json e = {{"id", cv.edr->id}, {"position_m", json_vec(cv.edr->r_BA_m)}, {"points", pts}};
     if (c.measured_rotation_rad) {
       const auto m = at_rotation(cv.sweep, *c.measured_rotation_rad);
       e["at_measured_rotation"] = m ? json{{"duration_s", m->duration_s}, {"error_instantaneous_mps", m->error_mps}} : json(nullptr);
@@ -338,7 +322,7 @@ std::string approximation_error_svg(const scenario::Scenario& s, const Approxima
       x_max = std::max(x_max, std::abs(units::from_si(p.rotation_rad, "deg")));
       y_max = std::max(y_max, units::from_si(p.error_instantaneous_mps, su));
     }
-  const double x_step = nice_step(std::max(x_max, 1e-9), 8), y_step = nice_step(std::max(y_max, 1e-9), 6);
+  const double x_step = axis_step(std::max(x_max, 1e-9), 8), y_step = axis_step(std::max(y_max, 1e-9), 6);
   x_max = x_step * std::ceil(x_max / x_step);
   y_max = y_step * std::ceil(y_max / y_step);
   const double left = 90, top = 110, w = 720, h = 380;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "report/provenance.h"
 #include "report/table.h"
 
 namespace crashfit::report {
@@ -14,8 +15,6 @@ using units::Dimension;
 
 using units::kRadToDeg;
 using units::wrap_deg;
-
-nlohmann::json jvec(const sim::Vec2& v) { return nlohmann::json::array({v.x(), v.y()}); }
 
 std::string wheel_summary(const sim::TrajectoryModel& m) {
   std::string out;
@@ -122,9 +121,7 @@ std::string simulate_table(const scenario::Scenario& s, const sim::EventResult& 
 
 nlohmann::json simulate_json(const scenario::Scenario& s, const sim::EventResult& e, const std::string& version) {
   using nlohmann::json;
-  json j;
-  j["crashfit_version"] = version;
-  j["scenario"] = {{"name", s.name}, {"file", s.file}};
+  json j = provenance_json(version, s.name, s.file);
   j["impact_status"] = sim::status_name(e.impact.result.status);
   json vehicles = json::array();
   for (const auto& run : e.vehicles) {
@@ -132,7 +129,7 @@ nlohmann::json simulate_json(const scenario::Scenario& s, const sim::EventResult
     const auto& d = run.model.def;
     json v{{"id", run.vehicle->id},
            {"status", sim::status_name(r.status)},
-           {"rest_W_m", jvec(r.rest_position_W_m)},
+           {"rest_W_m", json_vec(r.rest_position_W_m)},
            {"rest_heading_deg", wrap_deg(r.rest_heading_rad)},
            {"displacement_m", r.cg_displacement_m},
            {"total_rotation_deg", r.total_rotation_rad * kRadToDeg},
@@ -148,7 +145,7 @@ nlohmann::json simulate_json(const scenario::Scenario& s, const sim::EventResult
       json evj{{"source", ev->source}};
       if (ev->cg_displacement_m) evj["displacement_m"] = *ev->cg_displacement_m;
       if (ev->rotation_rad) evj["rotation_deg"] = *ev->rotation_rad * kRadToDeg;
-      if (ev->position_W_m) evj["rest_W_m"] = jvec(*ev->position_W_m);
+      if (ev->position_W_m) evj["rest_W_m"] = json_vec(*ev->position_W_m);
       if (ev->heading_rad) evj["rest_heading_deg"] = wrap_deg(*ev->heading_rad);
       v["evidence"] = evj;
     }
@@ -158,16 +155,16 @@ nlohmann::json simulate_json(const scenario::Scenario& s, const sim::EventResult
   j["secondary_contact"] = nullptr;
   if (e.secondary_contact) {
     j["secondary_contact"] = {{"t_s", e.secondary_contact->t_s},
-                              {"point_W_m", jvec(e.secondary_contact->point_W_m)},
+                              {"point_W_m", json_vec(e.secondary_contact->point_W_m)},
                               {"bodies", {e.secondary_contact->body_a, e.secondary_contact->body_b}}};
   }
   json resolved = json::array();
   for (const auto& rc : e.resolved_contacts) {
     resolved.push_back({{"t_s", rc.contact.t_s},
-                        {"point_W_m", jvec(rc.contact.point_W_m)},
+                        {"point_W_m", json_vec(rc.contact.point_W_m)},
                         {"bodies", {rc.contact.body_a, rc.contact.body_b}},
                         {"status", sim::status_name(rc.impulse.status)},
-                        {"impulse_W_ns", jvec(rc.impulse.impulse_W_ns)},
+                        {"impulse_W_ns", json_vec(rc.impulse.impulse_W_ns)},
                         {"energy_loss_j", rc.impulse.energy_lost_J}});
   }
   j["resolved_contacts"] = resolved;

@@ -1,8 +1,6 @@
 #include "report/table.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 
 namespace crashfit::report {
 
@@ -44,15 +42,6 @@ std::string render(const Table& t) {
   out += std::string(total, '-') + "\n";
   for (const auto& r : t.rows) out += line(r);
   return out;
-}
-
-std::string fixed(double value, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  std::string s = buf;
-  // A value that rounds to zero prints without a sign.
-  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
-  return s;
 }
 
 }  // namespace crashfit::report

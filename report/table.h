@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "report/format.h"  // fixed(), which every table cell uses
+
 namespace crashfit::report {
 
 struct Table {
@@ -13,8 +15,5 @@ struct Table {
 
 // Renders with two spaces between columns and a rule under the header.
 std::string render(const Table& t);
-
-// Fixed-point formatting with `decimals` digits; "-0.00" is printed as "0.00".
-std::string fixed(double value, int decimals);
 
 }  // namespace crashfit::report
