@@ -71,6 +71,31 @@ int report_failed_fit(const optimizer::FitProblem& problem, const optimizer::Fit
   return kExitComputation;
 }
 
+int report_trajectory_failures(const sim::EventResult& e, std::ostream& err) {
+  int code = kExitOk;
+  for (const auto& run : e.vehicles) {
+    if (run.trajectory.status == sim::TrajectoryStatus::SolverFailure || run.trajectory.status == sim::TrajectoryStatus::InvalidInput) {
+      err << "crashfit: computation failed: " << run.vehicle->id << "'s trajectory: " << sim::status_name(run.trajectory.status)
+          << (run.trajectory.cvode_flag_name.empty() ? "" : " (" + run.trajectory.cvode_flag_name + ")") << ": "
+          << run.trajectory.message << "\n";
+      code = kExitComputation;
+    }
+  }
+  return code;
+}
+
+int report_fit_quality(const optimizer::FitResult& r, std::ostream& err) {
+  if (!r.solver_failure.empty()) {
+    err << "crashfit: computation failed: " << r.solver_failure << "\n";
+    return kExitComputation;
+  }
+  if (!r.quality.consistent) {
+    err << "crashfit: computation failed: the fit does not reproduce the evidence: " << r.quality.reason << "\n";
+    return kExitComputation;
+  }
+  return kExitOk;
+}
+
 units::DisplaySystem display_system(const scenario::Scenario& s, const std::string& flag) {
   if (flag.empty()) return s.display;
   return flag == "si" ? units::DisplaySystem::SI : units::DisplaySystem::US;
@@ -78,6 +103,11 @@ units::DisplaySystem display_system(const scenario::Scenario& s, const std::stri
 
 void add_units_option(CLI::App& cmd, std::string& units) {
   cmd.add_option("--units", units, "Display units (default: the scenario's)")->check(CLI::IsMember({"us", "si"}));
+}
+
+void add_units_and_vehicles_options(CLI::App& cmd, ScenarioOptions& o) {
+  add_units_option(cmd, o.units);
+  add_vehicles_option(cmd, o.vehicles);
 }
 
 void add_vehicles_option(CLI::App& cmd, std::string& vehicles) {

@@ -10,11 +10,22 @@
 
 #include "optimizer/fit.h"
 #include "scenario/scenario.h"
+#include "sim/event.h"
 #include "sim/impact_stage.h"
 #include "uncertainty/cuts.h"
 #include "units/units.h"
 
 namespace crashfit::app {
+
+// What every scenario subcommand takes: the scenario file, --units, --vehicles, --out and --json
+// (a command that has no --out or --json leaves them unset). Each command's options add to it.
+struct ScenarioOptions {
+  std::string scenario;
+  std::string units;
+  std::string vehicles;  // --vehicles: the spec table for `spec` keys
+  std::string out_dir;
+  bool json = false;
+};
 
 struct Command {
   CLI::App* cli = nullptr;
@@ -43,6 +54,15 @@ int report_impact_refusal(const scenario::Scenario& s, const sim::ImpactStage& s
 int report_failed_fit(const optimizer::FitProblem& problem, const optimizer::FitResult& r, units::DisplaySystem display,
                       std::ostream& err);
 
+// The trajectories that failed as computations (a solver failure, an invalid input), each on `err`;
+// 1 when there is one, else 0. A trajectory that stops short of rest is shown, not a failure.
+int report_trajectory_failures(const sim::EventResult& e, std::ostream& err);
+
+// The exit code of a fit with a successful best point: a solver failure, or a fit that does not
+// reproduce the evidence (r.quality.consistent false), is a failed computation (1) named on `err`;
+// else 0. (A fit none of whose evaluations succeeded goes through report_failed_fit.)
+int report_fit_quality(const optimizer::FitResult& r, std::ostream& err);
+
 // The fit problem of a scenario's [fit] (or its variant), checked, with the Monte Carlo's σ of
 // every edr_dv target that gives no tolerance (inference/edr_evidence.h); each such σ is named on
 // `err`. Shared by fit, posterior and report.
@@ -54,6 +74,9 @@ units::DisplaySystem display_system(const scenario::Scenario& s, const std::stri
 
 // Adds the --units option with its check.
 void add_units_option(CLI::App& cmd, std::string& units);
+
+// Adds --units and then --vehicles (add_units_option, add_vehicles_option).
+void add_units_and_vehicles_options(CLI::App& cmd, ScenarioOptions& o);
 
 // Adds the --vehicles option: a spec table (CSV, the columns of data/nhtsa-inertia.csv) for the
 // scenario's `spec` keys, in place of [scenario] vehicles and the bundled NHTSA table.

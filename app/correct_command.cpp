@@ -12,12 +12,8 @@ namespace crashfit::app {
 
 namespace {
 
-struct CorrectOptions {
-  std::string scenario;
+struct CorrectOptions : ScenarioOptions {
   std::string edr;
-  std::string units;
-  std::string vehicles;  // --vehicles: the spec table for `spec` keys
-  bool json = false;
 };
 
 int run_correct(const CorrectOptions& o, std::ostream& out, std::ostream& err) {
@@ -54,8 +50,7 @@ Command add_correct_command(CLI::App& parent) {
   CLI::App* cmd = parent.add_subcommand("correct", "Correct off-axis EDR Δv readings to the CG (the paper's eqs. 61-105)");
   cmd->add_option("scenario", o->scenario, "Scenario file (TOML)")->required();
   cmd->add_option("--edr", o->edr, "Correct only the EDR with this id");
-  add_units_option(*cmd, o->units);
-  add_vehicles_option(*cmd, o->vehicles);
+  add_units_and_vehicles_options(*cmd, *o);
   cmd->add_flag("--json", o->json, "Write SI JSON instead of the table");
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_correct(*o, out, err); }};
 }

@@ -11,13 +11,9 @@ namespace crashfit::app {
 
 namespace {
 
-struct CutsOptions {
-  std::string scenario;
+struct CutsOptions : ScenarioOptions {
   std::uint64_t samples = 0;  // 0: the scenario's, else cuts_defaults()
   unsigned threads = 0;
-  std::string units;
-  std::string vehicles;  // --vehicles: the spec table for `spec` keys
-  bool json = false;
 };
 
 int run_cuts_command(const CutsOptions& o, std::ostream& out, std::ostream& err) {
@@ -63,8 +59,7 @@ Command add_cuts_command(CLI::App& parent) {
       ->check(CLI::Range(std::uint64_t{1}, scenario::kMaxCutSamples));
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores); the result does not depend on it")
       ->check(CLI::Range(1u, 4096u));
-  add_units_option(*cmd, o->units);
-  add_vehicles_option(*cmd, o->vehicles);
+  add_units_and_vehicles_options(*cmd, *o);
   cmd->add_flag("--json", o->json, "Write SI JSON instead of the tables");
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_cuts_command(*o, out, err); }};
 }

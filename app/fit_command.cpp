@@ -13,13 +13,8 @@ namespace crashfit::app {
 
 namespace {
 
-struct FitCommandOptions {
-  std::string scenario;
-  std::string units;
-  std::string vehicles;  // --vehicles: the spec table for `spec` keys
-  std::string out_dir;
+struct FitCommandOptions : ScenarioOptions {
   std::string variant;
-  bool json = false;
 };
 
 int run_fit_command(const FitCommandOptions& o, std::ostream& out, std::ostream& err) {
@@ -59,15 +54,7 @@ int run_fit_command(const FitCommandOptions& o, std::ostream& out, std::ostream&
     if (!o.json) out << "\nWrote " << o.out_dir << "/fit.svg" << (best.ok ? " and plan.svg (the fitted event)" : "") << "\n";
   }
   if (!best.ok) return report_failed_fit(problem, r, display, err);
-  if (!r.solver_failure.empty()) {
-    err << "crashfit: computation failed: " << r.solver_failure << "\n";
-    return kExitComputation;
-  }
-  if (!r.quality.consistent) {
-    err << "crashfit: computation failed: the fit does not reproduce the evidence: " << r.quality.reason << "\n";
-    return kExitComputation;
-  }
-  return kExitOk;
+  return report_fit_quality(r, err);
 }
 
 }  // namespace
@@ -78,8 +65,7 @@ Command add_fit_command(CLI::App& parent) {
       "fit", "Fit the event to the evidence ([fit]: free parameters, targets) with NLopt, and cross-check Δv with the EDRs");
   cmd->add_option("scenario", o->scenario, "Scenario file (TOML) with a [fit] section")->required();
   cmd->add_option("--variant", o->variant, "Run the [fit.variants.NAME] configuration: [fit] with its parameters and targets added");
-  add_units_option(*cmd, o->units);
-  add_vehicles_option(*cmd, o->vehicles);
+  add_units_and_vehicles_options(*cmd, *o);
   cmd->add_option("--out", o->out_dir, "Write fit.svg (the convergence trace) and plan.svg (the fitted event) into this directory");
   cmd->add_flag("--json", o->json, "Write SI JSON instead of the table");
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_fit_command(*o, out, err); }};

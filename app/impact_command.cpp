@@ -14,12 +14,7 @@ namespace crashfit::app {
 
 namespace {
 
-struct ImpactOptions {
-  std::string scenario;
-  std::string units;
-  std::string vehicles;  // --vehicles: the spec table for `spec` keys
-  bool json = false;
-};
+using ImpactOptions = ScenarioOptions;
 
 int run_impact(const ImpactOptions& o, std::ostream& out, std::ostream& err) {
   const scenario::Scenario s = load_scenario(o.scenario, err, o.vehicles);
@@ -45,8 +40,7 @@ Command add_impact_command(CLI::App& parent) {
   CLI::App* cmd = parent.add_subcommand(
       "impact", "Post-impact state of both vehicles from the impulse-momentum model (Brach / Kudlich-Slibar)");
   cmd->add_option("scenario", o->scenario, "Scenario file (TOML)")->required();
-  add_units_option(*cmd, o->units);
-  add_vehicles_option(*cmd, o->vehicles);
+  add_units_and_vehicles_options(*cmd, *o);
   cmd->add_flag("--json", o->json, "Write SI JSON instead of the table");
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_impact(*o, out, err); }};
 }

@@ -11,13 +11,8 @@ namespace crashfit::app {
 
 namespace {
 
-struct MapOptions {
-  std::string scenario;
+struct MapOptions : ScenarioOptions {
   std::string truth;
-  std::string units;
-  std::string vehicles;  // --vehicles: the spec table for `spec` keys
-  std::string out_dir;
-  bool json = false;
 };
 
 int run_map(const MapOptions& o, std::ostream& out, std::ostream& err) {
@@ -53,8 +48,7 @@ Command add_map_command(CLI::App& parent) {
   cmd->add_option("--truth", o->truth,
                   "Id of the accelerometer at the CG whose Δv is the truth (default: the first \"global\" one at the CG, "
                   "else the first \"local\" one)");
-  add_units_option(*cmd, o->units);
-  add_vehicles_option(*cmd, o->vehicles);
+  add_units_and_vehicles_options(*cmd, *o);
   cmd->add_option("--out", o->out_dir, "Write one SVG per figure (fig27.svg ... fig32d.svg) into this directory");
   cmd->add_flag("--json", o->json, "Write SI JSON (with the grid values) instead of the table");
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_map(*o, out, err); }};

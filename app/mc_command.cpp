@@ -24,17 +24,12 @@ namespace crashfit::app {
 
 namespace {
 
-struct McOptions {
-  std::string scenario;
+struct McOptions : ScenarioOptions {
   std::uint64_t trials = 0;  // 0: the scenario's, else mc_defaults()
   unsigned threads = 0;
   std::string corridor;
   std::string shard;
   double time_budget_s = 0.0;  // 0: none
-  std::string units;
-  std::string vehicles;  // --vehicles: the spec table for `spec` keys
-  std::string out_dir;
-  bool json = false;
   bool cuts = false;            // apply the selection cuts of `crashfit cuts`
   std::string weight = "none";  // "likelihood": weight each trial by its rest residual instead
 };
@@ -227,8 +222,7 @@ Command add_mc_command(CLI::App& parent) {
   cmd->add_option("--time-budget", o->time_budget_s, "Stop after about this many seconds; report how many trials ran")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", o->out_dir, "Write an SVG histogram per EDR, quantity and corridor into this directory");
-  add_units_option(*cmd, o->units);
-  add_vehicles_option(*cmd, o->vehicles);
+  add_units_and_vehicles_options(*cmd, *o);
   cmd->add_flag("--json", o->json, "Write SI JSON instead of the tables");
   cmd->add_flag("--cuts", o->cuts,
                 "Apply the selection cuts of `crashfit cuts` (bounds on |Δv1|, |Δω1|, |Δω2| from post-impact "

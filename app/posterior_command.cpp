@@ -17,12 +17,8 @@ namespace crashfit::app {
 
 namespace {
 
-struct PosteriorOptions {
-  std::string scenario;
+struct PosteriorOptions : ScenarioOptions {
   std::string variant;
-  std::string units;
-  std::string vehicles;
-  std::string out_dir;
   std::uint64_t draws = 0;
   std::uint64_t warmup = 0;
   std::size_t walkers = 0;
@@ -33,7 +29,6 @@ struct PosteriorOptions {
   std::vector<std::string> probabilities;
   std::string shard;
   std::vector<std::string> merge;
-  bool json = false;
 };
 
 // "K/N" with 0 <= K < N <= ensembles: ensembles [K·E/N, (K+1)·E/N) of the study.
@@ -166,8 +161,7 @@ Command add_posterior_command(CLI::App& parent) {
                   "mph\" (repeatable)");
   cmd->add_option("--shard", o->shard, "Run only shard K of N of the ensembles and write its partial result on stdout");
   cmd->add_option("--merge", o->merge, "Summarise these partial results of --shard (exactly the single run's result)");
-  add_units_option(*cmd, o->units);
-  add_vehicles_option(*cmd, o->vehicles);
+  add_units_and_vehicles_options(*cmd, *o);
   cmd->add_option("--out", o->out_dir, "Write posterior.json, posterior_corner.svg and posterior_trace.svg into this directory");
   cmd->add_flag("--json", o->json, "Write SI JSON instead of the table");
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_posterior(*o, out, err); }};

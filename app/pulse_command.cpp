@@ -22,15 +22,10 @@ namespace crashfit::app {
 
 namespace {
 
-struct PulseOptions {
+struct PulseOptions : ScenarioOptions {
   std::string pulse;
-  std::string scenario;
   std::string edr;
   double cfc_hz = edr::pulse_defaults().cfc_hz;
-  std::string units;
-  std::string vehicles;  // --vehicles: the spec table for `spec` keys
-  std::string out_dir;
-  bool json = false;
   // The finite-duration impact (sim/finite_impact.h): a synthetic pulse, or the error sweep.
   std::string synthesize;  // the CSV file to write
   bool sweep = false;
@@ -214,8 +209,7 @@ Command add_pulse_command(CLI::App& parent) {
   cmd->add_option("--scenario", o->scenario, "Scenario file (TOML) with the EDR's position and mounting")->required();
   cmd->add_option("--edr", o->edr, "Id of the EDR that recorded the pulse")->required();
   cmd->add_option("--cfc", o->cfc_hz, "SAE J211-1 filter class of the accelerations (0: no filter)")->capture_default_str();
-  add_units_option(*cmd, o->units);
-  add_vehicles_option(*cmd, o->vehicles);
+  add_units_and_vehicles_options(*cmd, *o);
   cmd->add_option("--out", o->out_dir, "Write pulse.svg (the traces) into this directory");
   cmd->add_flag("--json", o->json, "Write SI JSON instead of the table");
   cmd->add_option("--synthesize", o->synthesize,

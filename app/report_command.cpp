@@ -23,11 +23,7 @@ namespace crashfit::app {
 
 namespace {
 
-struct ReportOptions {
-  std::string scenario;
-  std::string units;
-  std::string vehicles;  // --vehicles: the spec table for `spec` keys
-  std::string out_dir;
+struct ReportOptions : ScenarioOptions {
   std::string fit_variant;
   long long posterior_draws = -1;  // -1: inference::posterior_defaults().draws; 0: no posterior
 };
@@ -140,23 +136,11 @@ int run_report(const ReportOptions& o, std::ostream& out, std::ostream& err) {
   // The page shows every failure; the exit code says it too, as `crashfit simulate` does.
   for (const auto& w : c.event.impact.warnings) err << "crashfit: warning: " << w << "\n";
   if (c.event.impact.result.status != sim::ImpactStatus::Ok) return report_impact_refusal(s, c.event.impact, display, err);
-  int code = kExitOk;
-  for (const auto& run : c.event.vehicles) {
-    if (run.trajectory.status == sim::TrajectoryStatus::SolverFailure || run.trajectory.status == sim::TrajectoryStatus::InvalidInput) {
-      err << "crashfit: computation failed: " << run.vehicle->id << "'s trajectory: " << sim::status_name(run.trajectory.status)
-          << (run.trajectory.cvode_flag_name.empty() ? "" : " (" + run.trajectory.cvode_flag_name + ")") << ": "
-          << run.trajectory.message << "\n";
-      code = kExitComputation;
-    }
-  }
+  int code = report_trajectory_failures(c.event, err);
   if (c.fit && !c.fit->result.best.ok) {
     code = std::max(code, report_failed_fit(c.fit->problem, c.fit->result, display, err));
-  } else if (c.fit && !c.fit->result.solver_failure.empty()) {
-    err << "crashfit: computation failed: " << c.fit->result.solver_failure << "\n";
-    code = kExitComputation;
-  } else if (c.fit && !c.fit->result.quality.consistent) {
-    err << "crashfit: computation failed: the fit does not reproduce the evidence: " << c.fit->result.quality.reason << "\n";
-    code = kExitComputation;
+  } else if (c.fit) {
+    code = std::max(code, report_fit_quality(c.fit->result, err));
   }
   return code;
 }
@@ -170,8 +154,7 @@ Command add_report_command(CLI::App& parent) {
                 "provenance");
   cmd->add_option("scenario", o->scenario, "Scenario file (TOML)")->required();
   cmd->add_option("--out", o->out_dir, "Write report.html into this directory")->required();
-  add_units_option(*cmd, o->units);
-  add_vehicles_option(*cmd, o->vehicles);
+  add_units_and_vehicles_options(*cmd, *o);
   cmd->add_option("--fit-variant", o->fit_variant, "Run the fit as [fit.variants.NAME] (crashfit fit --variant)");
   cmd->add_option("--posterior-draws", o->posterior_draws,
                   "Stored draws of the posterior section (crashfit posterior --draws; default 40000; 0 leaves it out)")

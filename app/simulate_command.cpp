@@ -12,12 +12,7 @@ namespace crashfit::app {
 
 namespace {
 
-struct SimulateOptions {
-  std::string scenario;
-  std::string units;
-  std::string vehicles;  // --vehicles: the spec table for `spec` keys
-  std::string out_dir;
-  bool json = false;
+struct SimulateOptions : ScenarioOptions {
   bool resolve_contacts = false;
 };
 
@@ -41,16 +36,7 @@ int run_simulate(const SimulateOptions& o, std::ostream& out, std::ostream& err)
     if (!o.json) out << "\nWrote " << o.out_dir << "/plan.svg and one <vehicle>_path.csv per vehicle\n";
   }
   if (e.impact.result.status != sim::ImpactStatus::Ok) return report_impact_refusal(s, e.impact, display, err);
-  int code = kExitOk;
-  for (const auto& run : e.vehicles) {
-    if (run.trajectory.status == sim::TrajectoryStatus::SolverFailure || run.trajectory.status == sim::TrajectoryStatus::InvalidInput) {
-      err << "crashfit: computation failed: " << run.vehicle->id << "'s trajectory: " << sim::status_name(run.trajectory.status)
-          << (run.trajectory.cvode_flag_name.empty() ? "" : " (" + run.trajectory.cvode_flag_name + ")") << ": "
-          << run.trajectory.message << "\n";
-      code = kExitComputation;
-    }
-  }
-  return code;
+  return report_trajectory_failures(e, err);
 }
 
 }  // namespace
@@ -60,8 +46,7 @@ Command add_simulate_command(CLI::App& parent) {
   CLI::App* cmd = parent.add_subcommand(
       "simulate", "The impact, then both vehicles' trajectories to rest (CVODE), beside the documented rest positions");
   cmd->add_option("scenario", o->scenario, "Scenario file (TOML)")->required();
-  add_units_option(*cmd, o->units);
-  add_vehicles_option(*cmd, o->vehicles);
+  add_units_and_vehicles_options(*cmd, *o);
   cmd->add_option("--out", o->out_dir, "Write <vehicle>_path.csv and plan.svg into this directory");
   cmd->add_flag("--json", o->json, "Write SI JSON instead of the table");
   cmd->add_flag("--resolve-contacts", o->resolve_contacts,

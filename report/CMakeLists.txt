@@ -1,5 +1,23 @@
+# The case report's style sheet and script (report/assets/), compiled in by cmake/embed.cmake and
+# rewritten whenever the file changes (report/assets.h).
+set(report_assets)
+foreach(asset IN ITEMS css js)
+  set(asset_cpp ${CMAKE_CURRENT_BINARY_DIR}/report_${asset}.cpp)
+  string(TOUPPER ${asset} asset_upper)
+  string(SUBSTRING ${asset_upper} 0 1 first)
+  string(TOLOWER ${asset} rest)
+  string(SUBSTRING ${rest} 1 -1 rest)
+  add_custom_command(OUTPUT ${asset_cpp}
+    COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/assets/report.${asset} -DOUT=${asset_cpp}
+            -DSYMBOL=kReport${first}${rest} -DNAMESPACE=crashfit::report::detail -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/assets/report.${asset} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+    COMMENT "Compiling in report/assets/report.${asset}")
+  list(APPEND report_assets ${asset_cpp})
+endforeach()
 add_library(crashfit_report correct_report.cpp impact_report.cpp simulate_report.cpp plan_view.cpp mc_report.cpp table.cpp
             format.cpp provenance.cpp mc_json.cpp mc_histogram.cpp
+            html_parts.cpp html_summary.cpp html_plan.cpp html_stages.cpp html_studies.cpp html_provenance.cpp
+            assets.cpp ${report_assets}
             html_report.cpp map_report.cpp pulse_report.cpp markup.cpp posterior_report.cpp)
 target_sources(crashfit_report PRIVATE vehicles_report.cpp)  # crashfit vehicles: report/vehicles_report.cpp
 target_sources(crashfit_report PRIVATE cuts_report.cpp)  # crashfit cuts, mc --cuts: report/cuts_report.cpp

@@ -22,7 +22,7 @@ double conv(double si, Dimension d, DisplaySystem s) { return units::from_si(si,
 // "[2.31, 7.80] mph"; an infinite upper limit is "unbounded".
 std::string bounds_text(const uncertainty::Bounds& b, Dimension d, DisplaySystem s, int decimals) {
   const std::string hi = std::isfinite(b.hi) ? fixed(conv(b.hi, d, s), decimals) : "unbounded";
-  return "[" + fixed(conv(b.lo, d, s), decimals) + ", " + hi + "] " + unit(d, s);
+  return pair_text('[', fixed(conv(b.lo, d, s), decimals), hi, ']') + " " + unit(d, s);
 }
 
 json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }

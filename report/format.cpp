@@ -27,7 +27,16 @@ double Display::conv(double si, units::Dimension d) const { return units::from_s
 std::string Display::num(double si, units::Dimension d, int decimals) const { return fixed(conv(si, d), decimals); }
 
 std::string Display::vec(const geom::Vec2& si, units::Dimension d, int decimals) const {
-  return "(" + num(si.x(), d, decimals) + ", " + num(si.y(), d, decimals) + ")";
+  return pair_text('(', num(si.x(), d, decimals), num(si.y(), d, decimals), ')');
+}
+
+std::string pair_text(char open, const std::string& a, const std::string& b, char close) {
+  std::string out(1, open);
+  out += a;
+  out += ", ";
+  out += b;
+  out += close;
+  return out;
 }
 
 std::string svg_number(double x, int decimals) {

@@ -24,6 +24,10 @@ struct Display {
   std::string vec(const geom::Vec2& si, units::Dimension d, int decimals) const;  // "(x, y)"
 };
 
+// "(a, b)" with open = '(' and close = ')', "[a, b]" with '[' and ']'. Appended piece by piece:
+// GCC 12 warns falsely at "[" + std::string (GCC bugs 105329, 105651).
+std::string pair_text(char open, const std::string& a, const std::string& b, char close);
+
 // A coordinate or length in an SVG picture: printf's "%.*f", so "-0.00" stays as printed.
 std::string svg_number(double x, int decimals);
 

@@ -81,22 +81,23 @@ std::string corridor_text(const scenario::CorridorDef& c, const Display& d) {
 std::string offsets_text(const scenario::UncertainInput& u, const Display& d) {
   const Dimension dim = uncertainty::input_dimension(u.kind);
   // Positions in inches (US) or centimetres (SI), which is how Table 3 gives them.
-  std::string unit = dim == Dimension::Length          ? (d.sys == DisplaySystem::US ? "in" : "cm")
-                     : dim == Dimension::Dimensionless ? ""
-                                                       : d.unit(dim);
+  // A relative offset is in % of the best value.
+  const std::string unit = u.relative                          ? std::string("%")
+                           : dim == Dimension::Length          ? std::string(d.sys == DisplaySystem::US ? "in" : "cm")
+                           : dim == Dimension::Dimensionless ? std::string()
+                                                             : d.unit(dim);
   auto conv = [&](double si) {
     if (u.relative) return 100.0 * si;
     return dim == Dimension::Dimensionless ? si : units::from_si(si, unit);
   };
-  if (u.relative) unit = "%";
   const int dec = dim == Dimension::Dimensionless ? 3 : 2;
   const std::string suffix = unit.empty() ? "" : " " + unit;
   auto one = [&](std::size_t c) {
     if (u.distribution == scenario::DistributionKind::Normal) return "σ " + fixed(conv(u.sigma[c]), dec) + suffix;
     if (u.lo[c] == -u.hi[c]) return "±" + fixed(conv(u.hi[c]), dec) + suffix;
-    return "[" + fixed(conv(u.lo[c]), dec) + ", " + fixed(conv(u.hi[c]), dec) + "]" + suffix;
+    return pair_text('[', fixed(conv(u.lo[c]), dec), fixed(conv(u.hi[c]), dec), ']') + suffix;
   };
-  std::string s = u.components == 1 ? one(0) : "(" + one(0) + ", " + one(1) + ")";
+  std::string s = u.components == 1 ? one(0) : pair_text('(', one(0), one(1), ')');
   if (u.distribution == scenario::DistributionKind::Normal) s += ", truncated at ±" + fixed(u.truncate_sigma, 1) + "σ";
   if (u.kind == scenario::UncertainTarget::EdrPosition) {
     s += u.axes == scenario::EdrAxes::Vehicle ? " along the vehicle's axes" : " along the module's axes";

@@ -84,11 +84,11 @@ Table posterior_quantity_table(const optimizer::FitProblem& p, const inference::
     const std::string u = posterior_unit(p, i, sys);
     const int dec = decimals_for(u);
     const auto v = [&](double si) { return std::isfinite(si) ? fixed(posterior_display(p, i, sys, si), dec) : std::string("-"); };
-    std::vector<std::string> row{q.name, u, q.prior, "[" + v(q.prior_q025) + ", " + v(q.prior_q975) + "]"};
+    std::vector<std::string> row{q.name, u, q.prior, pair_text('[', v(q.prior_q025), v(q.prior_q975), ']')};
     if (q.ok) {
       const uncertainty::Summary& s = q.summary;
-      row.insert(row.end(), {v(s.quantiles[2]), "[" + v(s.quantiles[0]) + ", " + v(s.quantiles[4]) + "]",
-                             "[" + v(s.quantiles[1]) + ", " + v(s.quantiles[3]) + "]", v(s.mean)});
+      row.insert(row.end(), {v(s.quantiles[2]), pair_text('[', v(s.quantiles[0]), v(s.quantiles[4]), ']'),
+                             pair_text('[', v(s.quantiles[1]), v(s.quantiles[3]), ']'), v(s.mean)});
       const bool constant = inference::is_constant(s);  // e.g. the speed of a vehicle at rest: no R̂, no ESS
       row.insert(row.end(), {constant ? "-" : fixed(s.rhat, 3), constant ? "-" : fixed(s.ess_bulk, 0),
                              constant ? "-" : fixed(s.ess_tail, 0)});
@@ -108,7 +108,7 @@ Table posterior_predictive_table(const inference::EventPosterior& r, units::Disp
     const std::string u = pr.dimension == Dimension::Angle ? "deg" : std::string(units::display_unit(pr.dimension, sys));
     const int dec = decimals_for(u) + 1;
     const auto v = [&](double si) { return fixed(u.empty() ? si : units::from_si(si, u), dec); };
-    pt.rows.push_back({pr.target, pr.residual, u, v(pr.documented), v(pr.sigma), v(pr.mean), "[" + v(pr.q05) + ", " + v(pr.q95) + "]"});
+    pt.rows.push_back({pr.target, pr.residual, u, v(pr.documented), v(pr.sigma), v(pr.mean), pair_text('[', v(pr.q05), v(pr.q95), ']')});
   }
   return pt;
 }

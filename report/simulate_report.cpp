@@ -84,7 +84,7 @@ std::string simulate_table(const scenario::Scenario& s, const sim::EventResult& 
     if (ev->position_W_m) {
       // The position earth-frame (X, Y), and how far apart the two are.
       auto xy = [&](const sim::Vec2& p) {
-        return "(" + conv(p.x(), Dimension::Length, 2) + ", " + conv(p.y(), Dimension::Length, 2) + ")";
+        return pair_text('(', conv(p.x(), Dimension::Length, 2), conv(p.y(), Dimension::Length, 2), ')');
       };
       const sim::Vec2 off = r.rest_position_W_m - *ev->position_W_m;
       x.rows.push_back({run.vehicle->id, "rest CG (" + L + ")", xy(r.rest_position_W_m), xy(*ev->position_W_m),
