@@ -52,6 +52,19 @@ json solver_json(const sim::TrajectoryDef& t) {
           {"rest_yaw_rate_radps", t.rest_yaw_rate_radps}};
 }
 
+// The opening both studies' JSON share: the provenance, the seed, the count of samples or trials
+// (under `count_key`), the threads, the wall time and the trajectory solver's settings.
+template <class Study>
+json study_json(const Study& r, const char* count_key, std::uint64_t count, const std::string& version) {
+  json j = provenance_json(version, r.scenario_name, r.scenario_file, r.scenario_sha256);
+  j["seed"] = r.seed;
+  j[count_key] = count;
+  j["threads"] = r.threads;
+  j["wall_time_s"] = r.wall_time_s;
+  j["trajectory_solver"] = solver_json(r.trajectory);
+  return j;
+}
+
 json weighted_stats_json(const std::optional<uncertainty::WeightedStats>& w) {
   if (!w) return nullptr;
   return {{"count", w->count},          {"weight_sum", w->weight_sum}, {"effective_samples", w->effective_samples},
@@ -97,12 +110,7 @@ std::string cuts_table(const uncertainty::CutsResult& r, DisplaySystem d, const 
 }
 
 json cuts_json(const uncertainty::CutsResult& r, const std::string& version) {
-  json j = provenance_json(version, r.scenario_name, r.scenario_file, r.scenario_sha256);
-  j["seed"] = r.seed;
-  j["samples"] = r.samples;
-  j["threads"] = r.threads;
-  j["wall_time_s"] = r.wall_time_s;
-  j["trajectory_solver"] = solver_json(r.trajectory);
+  json j = study_json(r, "samples", r.samples, version);
   json ranges = {{"dv1_magnitude_mps", range_json(r.ranges.dv1_mps)},
                  {"dv1_direction_rad", range_json(r.ranges.dv1_direction_rad)}};
   ranges["domega2_radps"] = r.ranges.domega2_radps ? range_json(*r.ranges.domega2_radps) : json(nullptr);
@@ -184,12 +192,7 @@ std::string weighted_table(const uncertainty::WeightedResult& r, DisplaySystem d
 }
 
 json weighted_json(const uncertainty::WeightedResult& r, const std::string& version) {
-  json j = provenance_json(version, r.scenario_name, r.scenario_file, r.scenario_sha256);
-  j["seed"] = r.seed;
-  j["trials"] = r.trials;
-  j["threads"] = r.threads;
-  j["wall_time_s"] = r.wall_time_s;
-  j["trajectory_solver"] = solver_json(r.trajectory);
+  json j = study_json(r, "trials", r.trials, version);
   j["weight"] = "likelihood: exp(-chi2/2), chi2 = sum of (rest residual / tolerance)^2";
   json edrs = json::array();
   for (const auto& x : r.runs) {

@@ -45,6 +45,12 @@ std::string svg_number(double x, int decimals) {
   return buf;
 }
 
+std::string scientific(double x, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*e", decimals, x);
+  return buf;
+}
+
 double nice_step(double span, int n, std::initializer_list<double> mantissas) {
   const double raw = span / n;
   const double p = std::pow(10.0, std::floor(std::log10(raw)));

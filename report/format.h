@@ -31,6 +31,9 @@ std::string pair_text(char open, const std::string& a, const std::string& b, cha
 // A coordinate or length in an SVG picture: printf's "%.*f", so "-0.00" stays as printed.
 std::string svg_number(double x, int decimals);
 
+// printf's "%.*e": 1.2e-05 for scientific(1.23e-5, 1).
+std::string scientific(double x, int decimals);
+
 // A round axis step: the first of `mantissas` times a power of ten that gives at most about `n`
 // intervals over `span` (> 0), else ten times that power.
 double nice_step(double span, int n, std::initializer_list<double> mantissas = {1.0, 2.0, 5.0});

@@ -14,6 +14,13 @@
 
 namespace crashfit::report::html {
 
+// The names every part uses.
+using sim::Vec2;
+using units::Dimension;
+using units::DisplaySystem;
+using units::kRadToDeg;
+using units::wrap_deg;
+
 // A report::Table as an HTML table; right-aligned columns get class "num".
 std::string html_table(const Table& t, const std::string& caption = "");
 

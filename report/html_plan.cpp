@@ -13,12 +13,6 @@ namespace crashfit::report::html {
 
 namespace {
 
-using sim::Vec2;
-using units::Dimension;
-using units::DisplaySystem;
-using units::kRadToDeg;
-using units::wrap_deg;
-
 // A string for a <script type="application/json"> element: "</" and "<!--" cannot end or confuse
 // the element when every '<' is written as the JSON escape \u003c.
 std::string script_json(const nlohmann::json& j) {

@@ -9,12 +9,6 @@ namespace crashfit::report::html {
 
 namespace {
 
-using sim::Vec2;
-using units::Dimension;
-using units::DisplaySystem;
-using units::kRadToDeg;
-using units::wrap_deg;
-
 // The friction at the contact: between the two vehicles, or between the vehicle and a fixed object.
 const char* friction_label(bool with_object) {
   return with_object ? ", vehicle-object friction " : ", inter-vehicle friction ";

@@ -10,12 +10,6 @@ namespace crashfit::report::html {
 
 namespace {
 
-using sim::Vec2;
-using units::Dimension;
-using units::DisplaySystem;
-using units::kRadToDeg;
-using units::wrap_deg;
-
 std::string correction_status(edr::CorrectionStatus s) {
   switch (s) {
     case edr::CorrectionStatus::Ok: return "ok";

@@ -10,16 +10,6 @@
 
 namespace crashfit::report::html {
 
-namespace {
-
-using sim::Vec2;
-using units::Dimension;
-using units::DisplaySystem;
-using units::kRadToDeg;
-using units::wrap_deg;
-
-}  // namespace
-
 std::string monte_carlo_section(const uncertainty::McResult& mc, const Display& d, const HtmlReportDef& def,
                                 const std::string& version) {
   const std::string V = d.unit(Dimension::Speed), W = d.unit(Dimension::AngularRate), A = d.unit(Dimension::Angle);

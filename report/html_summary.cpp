@@ -8,12 +8,6 @@ namespace crashfit::report::html {
 
 namespace {
 
-using sim::Vec2;
-using units::Dimension;
-using units::DisplaySystem;
-using units::kRadToDeg;
-using units::wrap_deg;
-
 std::string wheel_modes(const scenario::VehicleDef& v) {
   if (!v.wheels) return "not documented";
   std::string out;

@@ -84,13 +84,7 @@ std::optional<double> panel_value(const edr::MapFigure& f, const edr::MapCell& c
 
 }  // namespace
 
-MapViewDef map_view_defaults() {
-  MapViewDef def;
-  def.map_width_px = 900.0;
-  def.colour_bands = 20;
-  def.scale_factor = 2.0;
-  return def;
-}
+MapViewDef map_view_defaults() { return {}; }
 
 std::string map_svg(const scenario::Scenario& s, const edr::MapTruth& truth, const edr::MapFigure& f,
                     units::DisplaySystem display, const MapViewDef& def) {

@@ -17,14 +17,14 @@
 namespace crashfit::report {
 
 struct MapViewDef {
-  double map_width_px = 0.0;  // width of one heat map; its height follows from the vehicle's shape
-  int colour_bands = 0;       // the colour scale's number of bands
-  double scale_factor = 0.0;  // the colour scale runs from 0 to this times |Δv_CG,true| (rounded up)
+  double map_width_px = 900.0;  // width of one heat map; its height follows from the vehicle's shape
+  int colour_bands = 20;        // the colour scale's number of bands
+  double scale_factor = 2.0;    // the colour scale runs from 0 to this times |Δv_CG,true| (rounded up)
 };
 // map_width_px = 900 (a page width on screen with the colour scale beside it); colour_bands = 20
 // (steps of 5 % of the scale: readable contours without a gradient the eye cannot compare);
 // scale_factor = 2 (the truth sits mid-scale, and the blow-up near the R0 line saturates in the
-// top colour, which the scale labels as "or more").
+// top colour, which the scale labels as "or more"). Returns MapViewDef{}.
 MapViewDef map_view_defaults();
 
 // One figure (two maps: |Δv_x| on top, |Δv_y| below, as the paper's) as an SVG document.

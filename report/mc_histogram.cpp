@@ -12,15 +12,7 @@ namespace crashfit::report {
 
 namespace {
 
-using uncertainty::McResult;
-using uncertainty::QuantityStats;
-using uncertainty::RunResult;
-using units::Dimension;
-using units::DisplaySystem;
-using mc::decimals_of;
-using mc::dimension_of;
-using mc::has_best;
-using mc::has_values;
+using namespace mc;  // the quantities as the outputs show them (report/mc_quantity.h)
 
 // Short names for headers, long ones for pictures, stems for file names.
 const char* short_name(int q) {
@@ -64,13 +56,7 @@ std::string num(double x) { return svg_number(x, 2); }
 
 }  // namespace
 
-HistogramSvgDef histogram_svg_defaults() {
-  HistogramSvgDef d;
-  d.width_px = 760.0;
-  d.height_px = 440.0;
-  d.bins = 50;
-  return d;
-}
+HistogramSvgDef histogram_svg_defaults() { return {}; }
 
 std::string histogram_svg(const McResult& r, const RunResult& run, int q, DisplaySystem sys,
                           const HistogramSvgDef& def) {

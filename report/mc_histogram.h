@@ -11,12 +11,12 @@
 namespace crashfit::report {
 
 struct HistogramSvgDef {
-  double width_px = 0.0;
-  double height_px = 0.0;
-  int bins = 0;  // display bins between the minimum and the maximum
+  double width_px = 760.0;
+  double height_px = 440.0;
+  int bins = 50;  // display bins between the minimum and the maximum
 };
 // 760 x 440 px (a page width on screen); 50 bins (about 2000 trials per bin at 1e5 trials, so the
-// shape is smooth, and still the bin width is a few % of the spread).
+// shape is smooth, and still the bin width is a few % of the spread). Returns HistogramSvgDef{}.
 HistogramSvgDef histogram_svg_defaults();
 
 // One histogram: the distribution of one quantity over the trials of one EDR under one corridor,

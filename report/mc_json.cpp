@@ -10,12 +10,7 @@ namespace crashfit::report {
 namespace {
 
 using nlohmann::json;
-using uncertainty::McResult;
-using uncertainty::QuantityStats;
-using uncertainty::RunResult;
-using units::Dimension;
-using mc::has_best;
-using mc::has_values;
+using namespace mc;  // the quantities as the outputs show them (report/mc_quantity.h)
 
 // The JSON key of each quantity (SI; the PDOF in degrees, CONVENTIONS.md's output angles).
 const char* json_key(int q) { return q == uncertainty::kPdof ? "pdof_deg" : uncertainty::quantity_key(q); }

@@ -7,22 +7,29 @@
 
 namespace crashfit::report::mc {
 
-inline units::Dimension dimension_of(int q) {
+// The names the table, the JSON and the histograms use (each brings them in with `using namespace mc`).
+using uncertainty::McResult;
+using uncertainty::QuantityStats;
+using uncertainty::RunResult;
+using units::Dimension;
+using units::DisplaySystem;
+
+inline Dimension dimension_of(int q) {
   switch (q) {
-    case uncertainty::kDomega: return units::Dimension::AngularRate;
-    case uncertainty::kPdof: return units::Dimension::Angle;
+    case uncertainty::kDomega: return Dimension::AngularRate;
+    case uncertainty::kPdof: return Dimension::Angle;
     default: break;
   }
-  return units::Dimension::Speed;
+  return Dimension::Speed;
 }
 
 inline int decimals_of(int q) { return q == uncertainty::kDomega || q == uncertainty::kPdof ? 1 : 2; }
 
-inline bool has_values(const uncertainty::RunResult& run, int q) {
+inline bool has_values(const RunResult& run, int q) {
   return run.stats[static_cast<std::size_t>(q)].count > 0 &&
          (q != uncertainty::kClosingSpeed || run.closing_speed_known);
 }
-inline bool has_best(const uncertainty::RunResult& run, int q) {
+inline bool has_best(const RunResult& run, int q) {
   return run.best.status == uncertainty::TrialStatus::Ok &&
          (q != uncertainty::kClosingSpeed || run.closing_speed_known);
 }

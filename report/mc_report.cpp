@@ -12,15 +12,7 @@ namespace crashfit::report {
 
 namespace {
 
-using uncertainty::McResult;
-using uncertainty::QuantityStats;
-using uncertainty::RunResult;
-using units::Dimension;
-using units::DisplaySystem;
-using mc::decimals_of;
-using mc::dimension_of;
-using mc::has_best;
-using mc::has_values;
+using namespace mc;  // the quantities as the outputs show them (report/mc_quantity.h)
 using uncertainty::distribution_name;
 
 // "1.624 +0.54 -0.61": the best estimate with the distance to the maximum and to the minimum, the

@@ -179,11 +179,7 @@ std::string pulse_svg(const PulseContext& c, const edr::PulseAnalysis& a, units:
 
 namespace {
 
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1e", v);
-  return buf;
-}
+std::string sci(double v) { return scientific(v, 1); }
 
 // The sweep's duration and error at a rotation, by linear interpolation between the two points
 // around it; nullopt outside the sweep.

@@ -18,9 +18,11 @@ TEST(Format, FixedRoundsAndDropsTheSignOfZero) {
   EXPECT_EQ(fixed(2.5, 0), "2");  // printf's round-half-even on the binary value
 }
 
-TEST(Format, SvgNumberIsPrintfsText) {
+TEST(Format, SvgAndScientificNumbersArePrintfsText) {
   EXPECT_EQ(svg_number(-0.001, 2), "-0.00");
   EXPECT_EQ(svg_number(12.345, 1), "12.3");
+  EXPECT_EQ(scientific(1.23e-5, 1), "1.2e-05");
+  EXPECT_EQ(scientific(-0.0, 1), "-0.0e+00");
 }
 
 TEST(Format, DisplayConvertsSiToTheSystemsUnits) {

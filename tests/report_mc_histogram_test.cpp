@@ -6,11 +6,19 @@
 
 #include <string>
 
+#include "tests/support/defaults.h"
 #include "tests/support/iptm.h"
 #include "tests/support/mc_study.h"
 
 namespace crashfit::report {
 namespace {
+
+TEST(McHistogram, DefaultsAreTheDocumentedOnes) {
+  const HistogramSvgDef in_class{}, from_function = histogram_svg_defaults();
+  test::expect_default(in_class.width_px, from_function.width_px, 760.0, "width_px");
+  test::expect_default(in_class.height_px, from_function.height_px, 440.0, "height_px");
+  test::expect_default(in_class.bins, from_function.bins, 50, "bins");
+}
 
 TEST(McHistogram, Pictures) {
   const uncertainty::McResult r = uncertainty::run_monte_carlo(test::iptm_scenario(), test::two_corridor_study(4000));
