@@ -1,7 +1,7 @@
 #pragma once
 // The case report of `crashfit report`: one self-contained HTML page per scenario, for a colleague,
-// a client or a court. Everything is inline (SVG, CSS and a short script written here); the page
-// fetches nothing, so it opens anywhere with no network.
+// a client or a court. Everything is inline (SVG, and the CSS and short script of report/assets/,
+// compiled in: report/assets.h); the page fetches nothing, so it opens anywhere with no network.
 //
 // The page shows: a summary that opens with the reconstruction when the scenario has [fit] (each
 // parameter's profile interval and whether the evidence determines it, the Δv, the closing speed,
