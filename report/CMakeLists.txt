@@ -17,7 +17,7 @@ endforeach()
 add_library(crashfit_report correct_report.cpp impact_report.cpp simulate_report.cpp plan_view.cpp mc_report.cpp table.cpp
             format.cpp provenance.cpp mc_json.cpp mc_histogram.cpp
             html_parts.cpp html_summary.cpp html_plan.cpp html_stages.cpp html_studies.cpp html_provenance.cpp
-            assets.cpp ${report_assets}
+            assets.cpp svg.cpp ${report_assets}
             html_report.cpp map_report.cpp pulse_report.cpp markup.cpp posterior_report.cpp)
 target_sources(crashfit_report PRIVATE vehicles_report.cpp)  # crashfit vehicles: report/vehicles_report.cpp
 target_sources(crashfit_report PRIVATE cuts_report.cpp)  # crashfit cuts, mc --cuts: report/cuts_report.cpp

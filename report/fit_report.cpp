@@ -9,6 +9,7 @@
 #include "report/markup.h"
 #include "report/provenance.h"
 #include "report/table.h"
+#include "report/svg.h"
 
 namespace crashfit::report {
 
@@ -396,8 +397,7 @@ std::string fit_trace_svg(const optimizer::FitResult& r) {
   const double l0 = std::floor(std::log10(lo)), l1 = std::max(std::ceil(std::log10(hi)), l0 + 1.0);
   auto X = [&](int i) { return left + pw * (n > 1 ? static_cast<double>(i) / (n - 1) : 0.5); };
   auto Y = [&](double f) { return top + ph * (l1 - std::log10(std::max(f, 1e-6))) / (l1 - l0); };
-  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fixed(W, 0) + "\" height=\"" + fixed(H, 0) +
-                  "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  std::string s = svg_open(fixed(W, 0), fixed(H, 0), "12");
   s += "<text class=\"caption\" x=\"" + fixed(left, 0) + "\" y=\"18\" font-size=\"14\">crashfit fit: convergence</text>\n"
        "<text class=\"caption\" x=\"" + fixed(left, 0) + "\" y=\"34\" fill=\"#444\">objective of each evaluation, grey; best so "
        "far, blue; failed evaluations, red, at the penalty</text>\n";
@@ -442,8 +442,7 @@ std::string fit_profiles_svg(const optimizer::FitProblem& p, const optimizer::Fi
   const double pw = 300, ph = 210, left = 48, right = 14, top = 44, bottom = 36;
   const double W = pw * static_cast<double>(cols), H = ph * static_cast<double>(std::max<std::size_t>(rows, 1));
   const double threshold = r.options.profile_threshold, y_max = 3.0 * threshold;
-  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fixed(W, 0) + "\" height=\"" + fixed(H, 0) +
-                  "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  std::string s = svg_open(fixed(W, 0), fixed(H, 0), "12");
   for (std::size_t i = 0; i < n; ++i) {
     const auto& q = p.parameters[i];
     const optimizer::Profile& pr = r.profiles[i];

@@ -9,6 +9,7 @@
 #include "report/markup.h"
 #include "report/provenance.h"
 #include "report/table.h"
+#include "report/svg.h"
 #include "vehicle/outline.h"
 
 namespace crashfit::report {
@@ -104,9 +105,7 @@ std::string map_svg(const scenario::Scenario& s, const edr::MapTruth& truth, con
   const double v_max_si = units::to_si(v_max, su);
 
   std::string o;
-  o += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width) + "\" height=\"" + num(height) +
-       "\" font-family=\"sans-serif\" font-size=\"13\">\n";
-  o += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  o += svg_open(num(width), num(height), "13");
   o += "<text x=\"" + num(left) + "\" y=\"24\" font-size=\"16\" font-weight=\"bold\">" + xml_escape(f.title) + "</text>\n";
   o += "<text x=\"" + num(left) + "\" y=\"44\">" + xml_escape(s.name) + ", " + xml_escape(truth.vehicle->name) + ": true Δv at the CG (" +
        fixed(units::from_si(m.input.dv_cg_true_mps.x(), su), 2) + ", " + fixed(units::from_si(m.input.dv_cg_true_mps.y(), su), 2) +

@@ -6,6 +6,7 @@
 #include "report/format.h"
 #include "report/markup.h"
 #include "report/mc_quantity.h"
+#include "report/svg.h"
 #include "uncertainty/corridor.h"
 
 namespace crashfit::report {
@@ -68,9 +69,7 @@ std::string histogram_svg(const McResult& r, const RunResult& run, int q, Displa
   const double W = def.width_px, H = def.height_px;
   const double left = 80, right = 20, top = 78, bottom = 58;
   const double pw = W - left - right, ph = H - top - bottom;
-  std::string svg =
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(W) + "\" height=\"" + num(H) +
-      "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  std::string svg = svg_open(num(W), num(H), "12");
   svg += "<text x=\"10\" y=\"20\" font-size=\"13\">" +
          xml_escape("EDR " + run.edr_id + " (" + run.vehicle_id + "), corridor " + corridor + ": " + long_name(q) +
                 ", in " + unit) +

@@ -9,6 +9,7 @@
 
 #include "report/markup.h"
 #include "report/table.h"
+#include "report/svg.h"
 #include "sim/fixed_object.h"
 #include "vehicle/outline.h"
 
@@ -121,9 +122,7 @@ std::string plan_view_svg(const scenario::Scenario& s, const sim::EventResult& e
   const Frame f{lo_x, lo_y, def.width_px / (hi_x - lo_x), header_px};
   const double height_px = f.py(hi_y) + 40.0;
 
-  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(def.width_px) + "\" height=\"" + num(height_px) +
-                    "\" viewBox=\"0 0 " + num(def.width_px) + " " + num(height_px) + "\" font-family=\"sans-serif\" font-size=\"" + num(fs) + "\">\n";
-  svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  std::string svg = svg_open(num(def.width_px), num(height_px), num(fs), "0 0 " + num(def.width_px) + " " + num(height_px));
   double y_text = 0.0;
   for (const auto& line : title) {
     y_text += 1.5 * title_fs;

@@ -12,6 +12,7 @@
 
 #include "report/markup.h"
 #include "report/table.h"
+#include "report/svg.h"
 #include "uncertainty/mcmc_diagnostics.h"
 
 namespace crashfit::report {
@@ -35,14 +36,12 @@ constexpr double kFontPx = 12.0, kTitlePx = 14.0, kTickPx = 11.0;
 std::string num(double x) { return fixed(x, 2); }
 
 // The opening of a picture, as fit_trace_svg's (no viewBox: html_report's scalable() adds one).
-std::string svg_open(double width, double height) {
-  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fixed(std::ceil(width), 0) + "\" height=\"" +
-         fixed(std::ceil(height), 0) + "\" font-family=\"sans-serif\" font-size=\"" + fixed(kFontPx, 0) +
-         "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+std::string picture_open(double width, double height) {
+  return svg_open(fixed(std::ceil(width), 0), fixed(std::ceil(height), 0), fixed(kFontPx, 0));
 }
 
 std::string no_draws_svg(const std::string& title) {
-  return svg_open(360, 56) + "<text class=\"caption\" x=\"10\" y=\"22\" font-size=\"" + fixed(kTitlePx, 0) + "\">" +
+  return picture_open(360, 56) + "<text class=\"caption\" x=\"10\" y=\"22\" font-size=\"" + fixed(kTitlePx, 0) + "\">" +
          xml_escape(title) + "</text>\n<text class=\"caption\" x=\"10\" y=\"42\" fill=\"#444\">no draws</text>\n</svg>\n";
 }
 
@@ -292,7 +291,7 @@ std::string corner_plot_svg(const std::vector<PosteriorAxis>& axes, const Corner
   const double top = 10.0 + 1.5 * kTitlePx + 1.4 * kFontPx * static_cast<double>(caption.size()) + 22.0;
   const double height = top + grid + bottom;
 
-  std::string s = svg_open(width, height);
+  std::string s = picture_open(width, height);
   double y_text = 10.0 + kTitlePx;
   s += "<text class=\"caption\" x=\"10\" y=\"" + num(y_text) + "\" font-size=\"" + fixed(kTitlePx, 0) +
        "\">Posterior: " + std::to_string(n) + " draws</text>\n";
@@ -379,7 +378,7 @@ std::string trace_plot_svg(const uncertainty::PosteriorPart& part, const std::ve
   const double top = legend_top + 16.0 * static_cast<double>(legend_lines) + 4.0;
   const double height = top + static_cast<double>(d) * row + bottom;
 
-  std::string s = svg_open(width, height);
+  std::string s = picture_open(width, height);
   double y_text = 10.0 + kTitlePx;
   s += "<text class=\"caption\" x=\"10\" y=\"" + num(y_text) + "\" font-size=\"" + fixed(kTitlePx, 0) +
        "\">Trace of the posterior's ensembles</text>\n";

@@ -9,6 +9,7 @@
 
 #include "report/provenance.h"
 #include "report/table.h"
+#include "report/svg.h"
 
 namespace crashfit::report {
 namespace {
@@ -152,9 +153,7 @@ std::string pulse_svg(const PulseContext& c, const edr::PulseAnalysis& a, units:
     return out;
   };
   const double w = 900, h = 220, left = 80, top = 60, gap = 80;
-  std::string o = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(left + w + 40) + "\" height=\"" +
-                  num(top + 3 * h + 2 * gap + 70) + "\" font-family=\"sans-serif\" font-size=\"13\">\n";
-  o += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  std::string o = svg_open(num(left + w + 40), num(top + 3 * h + 2 * gap + 70), "13");
   o += "<text x=\"" + num(left) + "\" y=\"24\" font-size=\"16\" font-weight=\"bold\">Crash pulse of EDR \"" + c.edr->id + "\" (" +
        (c.def.cfc_hz > 0.0 ? "CFC " + fixed(c.def.cfc_hz, 0) : std::string("unfiltered")) + ")</text>\n";
   o += panel(tr.t_s, {{"a_x", "#0072B2", comp(tr.a_B_mps2, 0, au)}, {"a_y", "#D55E00", comp(tr.a_B_mps2, 1, au)}},
@@ -324,9 +323,7 @@ std::string approximation_error_svg(const scenario::Scenario& s, const Approxima
   const double left = 90, top = 110, w = 720, h = 380;
   const auto px = [&](double deg) { return left + deg / x_max * w; };
   const auto py = [&](double v) { return top + h - v / y_max * h; };
-  std::string o = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(left + w + 230) + "\" height=\"" + num(top + h + 90) +
-                  "\" font-family=\"sans-serif\" font-size=\"13\">\n";
-  o += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  std::string o = svg_open(num(left + w + 230), num(top + h + 90), "13");
   o += "<text x=\"" + num(left) + "\" y=\"24\" font-size=\"16\" font-weight=\"bold\">Error of the instantaneous correction (eq. 55) "
        "against the rotation during the pulse</text>\n";
   o += "<text x=\"" + num(left) + "\" y=\"44\">" + s.name + ", " + c.vehicle->name + ": the impulse model's impulse spread over a " +
