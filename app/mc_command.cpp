@@ -14,24 +14,22 @@
 #include "app/command.h"
 #include "app/version.h"
 #include "report/cuts_report.h"
+#include "report/mc_histogram.h"
+#include "report/mc_json.h"
 #include "report/mc_report.h"
+#include "uncertainty/mc_shard.h"
 #include "uncertainty/monte_carlo.h"
 
 namespace crashfit::app {
 
 namespace {
 
-struct McOptions {
-  std::string scenario;
+struct McOptions : ScenarioOptions {
   std::uint64_t trials = 0;  // 0: the scenario's, else mc_defaults()
   unsigned threads = 0;
   std::string corridor;
   std::string shard;
   double time_budget_s = 0.0;  // 0: none
-  std::string units;
-  std::string vehicles;  // --vehicles: the spec table for `spec` keys
-  std::string out_dir;
-  bool json = false;
   bool cuts = false;            // apply the selection cuts of `crashfit cuts`
   std::string weight = "none";  // "likelihood": weight each trial by its rest residual instead
 };
@@ -172,7 +170,7 @@ int run_mc(const McOptions& o, std::ostream& out, std::ostream& err) {
   }
   const uncertainty::McResult r = uncertainty::run_monte_carlo(s, cfg);
   if (sharded) {
-    out << report::mc_partial_json(r, kVersion).dump() << "\n";
+    out << uncertainty::mc_partial_json(r, kVersion).dump() << "\n";
     if (r.stopped_by_time_budget) {
       err << "crashfit: warning: the time budget ran out after " << (r.end - r.begin) << " of this shard's trials; "
           << "`crashfit merge` will refuse this part\n";
@@ -196,7 +194,7 @@ int run_merge(const MergeOptions& o, std::ostream& out, std::ostream& err) {
       throw InputError({path, 0, ""},
                        std::string("not JSON (expected a partial result of `crashfit mc --shard`): ") + e.what());
     }
-    parts.push_back(report::mc_from_partial_json(j, path, kVersion));
+    parts.push_back(uncertainty::mc_from_partial_json(j, path, kVersion));
   }
   const uncertainty::McResult r = uncertainty::merge_shards(parts, o.parts);
   const units::DisplaySystem display =
@@ -224,8 +222,7 @@ Command add_mc_command(CLI::App& parent) {
   cmd->add_option("--time-budget", o->time_budget_s, "Stop after about this many seconds; report how many trials ran")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", o->out_dir, "Write an SVG histogram per EDR, quantity and corridor into this directory");
-  add_units_option(*cmd, o->units);
-  add_vehicles_option(*cmd, o->vehicles);
+  add_units_and_vehicles_options(*cmd, *o);
   cmd->add_flag("--json", o->json, "Write SI JSON instead of the tables");
   cmd->add_flag("--cuts", o->cuts,
                 "Apply the selection cuts of `crashfit cuts` (bounds on |Δv1|, |Δω1|, |Δω2| from post-impact "

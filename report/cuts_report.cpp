@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "report/provenance.h"
 #include "report/table.h"
 #include "uncertainty/corridor.h"
 
@@ -21,7 +22,7 @@ double conv(double si, Dimension d, DisplaySystem s) { return units::from_si(si,
 // "[2.31, 7.80] mph"; an infinite upper limit is "unbounded".
 std::string bounds_text(const uncertainty::Bounds& b, Dimension d, DisplaySystem s, int decimals) {
   const std::string hi = std::isfinite(b.hi) ? fixed(conv(b.hi, d, s), decimals) : "unbounded";
-  return "[" + fixed(conv(b.lo, d, s), decimals) + ", " + hi + "] " + unit(d, s);
+  return pair_text('[', fixed(conv(b.lo, d, s), decimals), hi, ']') + " " + unit(d, s);
 }
 
 json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
@@ -49,6 +50,19 @@ json solver_json(const sim::TrajectoryDef& t) {
           {"t_max_s", t.t_max_s},
           {"rest_speed_mps", t.rest_speed_mps},
           {"rest_yaw_rate_radps", t.rest_yaw_rate_radps}};
+}
+
+// The opening both studies' JSON share: the provenance, the seed, the count of samples or trials
+// (under `count_key`), the threads, the wall time and the trajectory solver's settings.
+template <class Study>
+json study_json(const Study& r, const char* count_key, std::uint64_t count, const std::string& version) {
+  json j = provenance_json(version, r.scenario_name, r.scenario_file, r.scenario_sha256);
+  j["seed"] = r.seed;
+  j[count_key] = count;
+  j["threads"] = r.threads;
+  j["wall_time_s"] = r.wall_time_s;
+  j["trajectory_solver"] = solver_json(r.trajectory);
+  return j;
 }
 
 json weighted_stats_json(const std::optional<uncertainty::WeightedStats>& w) {
@@ -96,14 +110,7 @@ std::string cuts_table(const uncertainty::CutsResult& r, DisplaySystem d, const 
 }
 
 json cuts_json(const uncertainty::CutsResult& r, const std::string& version) {
-  json j;
-  j["crashfit_version"] = version;
-  j["scenario"] = {{"name", r.scenario_name}, {"file", r.scenario_file}, {"sha256", r.scenario_sha256}};
-  j["seed"] = r.seed;
-  j["samples"] = r.samples;
-  j["threads"] = r.threads;
-  j["wall_time_s"] = r.wall_time_s;
-  j["trajectory_solver"] = solver_json(r.trajectory);
+  json j = study_json(r, "samples", r.samples, version);
   json ranges = {{"dv1_magnitude_mps", range_json(r.ranges.dv1_mps)},
                  {"dv1_direction_rad", range_json(r.ranges.dv1_direction_rad)}};
   ranges["domega2_radps"] = r.ranges.domega2_radps ? range_json(*r.ranges.domega2_radps) : json(nullptr);
@@ -185,14 +192,7 @@ std::string weighted_table(const uncertainty::WeightedResult& r, DisplaySystem d
 }
 
 json weighted_json(const uncertainty::WeightedResult& r, const std::string& version) {
-  json j;
-  j["crashfit_version"] = version;
-  j["scenario"] = {{"name", r.scenario_name}, {"file", r.scenario_file}, {"sha256", r.scenario_sha256}};
-  j["seed"] = r.seed;
-  j["trials"] = r.trials;
-  j["threads"] = r.threads;
-  j["wall_time_s"] = r.wall_time_s;
-  j["trajectory_solver"] = solver_json(r.trajectory);
+  json j = study_json(r, "trials", r.trials, version);
   j["weight"] = "likelihood: exp(-chi2/2), chi2 = sum of (rest residual / tolerance)^2";
   json edrs = json::array();
   for (const auto& x : r.runs) {

@@ -7,7 +7,9 @@
 #include "edr/scenario_correction.h"
 #include "geom/sha256.h"
 #include "report/markup.h"
+#include "report/provenance.h"
 #include "report/table.h"
+#include "report/svg.h"
 
 namespace crashfit::report {
 
@@ -16,8 +18,6 @@ namespace {
 using units::Dimension;
 
 using units::kRadToDeg;
-
-nlohmann::json jvec(const Vec2& v) { return nlohmann::json::array({v.x(), v.y()}); }
 
 const char* global_name(scenario::FitGlobalAlgorithm a) {
   switch (a) {
@@ -51,24 +51,6 @@ std::string si_suffix(Dimension d) {
     default: return "";
   }
 }
-
-struct Display {
-  units::DisplaySystem sys;
-  std::string unit(Dimension d) const {
-    if (d == Dimension::Angle) return "deg";
-    if (d == Dimension::AngularRate) return "deg/s";
-    return std::string(units::display_unit(d, sys));
-  }
-  double value(double si, Dimension d) const {
-    if (d == Dimension::Dimensionless) return si;
-    return units::from_si(si, unit(d));
-  }
-  std::string fmt(double si, Dimension d, int decimals) const { return fixed(value(si, d), decimals); }
-  std::string with_unit(Dimension d) const {
-    const std::string u = unit(d);
-    return u.empty() ? "" : " (" + u + ")";
-  }
-};
 
 }  // namespace
 
@@ -260,8 +242,8 @@ std::string fit_table(const optimizer::FitProblem& p, const optimizer::FitResult
   for (const auto& t : r.best.targets) {
     for (std::size_t j = 0; j < t.residuals.size(); ++j) {
       const auto& q = t.residuals[j];
-      tt.rows.push_back({j == 0 ? t.name : "", q.name + d.with_unit(q.dimension), d.fmt(q.simulated, q.dimension, 2),
-                         d.fmt(q.documented, q.dimension, 2), d.fmt(q.tolerance, q.dimension, 2), fixed(q.scaled, 3),
+      tt.rows.push_back({j == 0 ? t.name : "", q.name + d.with_unit(q.dimension), d.num(q.simulated, q.dimension, 2),
+                         d.num(q.documented, q.dimension, 2), d.num(q.tolerance, q.dimension, 2), fixed(q.scaled, 3),
                          j == 0 ? fixed(t.objective, 4) : ""});
     }
   }
@@ -283,11 +265,11 @@ std::string fit_table(const optimizer::FitProblem& p, const optimizer::FitResult
            {},
            {false, false, true, true, true, true, true, false}};
   for (const auto& c : cross) {
-    auto pair = [&](const Vec2& v) { return "(" + d.fmt(v.x(), Dimension::Speed, 2) + ", " + d.fmt(v.y(), Dimension::Speed, 2) + ")"; };
+    auto pair = [&](const Vec2& v) { return d.vec(v, Dimension::Speed, 2); };
     const bool has_dv = c.source.rfind("rate gyro", 0) != 0;
     ct.rows.push_back({c.vehicle, c.source, has_dv ? pair(c.dv_fit_B_mps) : "",
                        c.dv_measured_B_mps ? pair(*c.dv_measured_B_mps) : "",
-                       c.dv_measured_B_mps ? d.fmt((c.dv_fit_B_mps - *c.dv_measured_B_mps).norm(), Dimension::Speed, 2) : "",
+                       c.dv_measured_B_mps ? d.num((c.dv_fit_B_mps - *c.dv_measured_B_mps).norm(), Dimension::Speed, 2) : "",
                        fixed(c.domega_fit_radps * kRadToDeg, 1),
                        c.domega_measured_radps ? fixed(*c.domega_measured_radps * kRadToDeg, 1) : "", c.note});
   }
@@ -299,9 +281,7 @@ nlohmann::json fit_json(const optimizer::FitProblem& p, const optimizer::FitResu
                         const std::string& version) {
   using nlohmann::json;
   const auto& o = r.options;
-  json j;
-  j["crashfit_version"] = version;
-  j["scenario"] = {{"name", p.base.name}, {"file", p.base.file}, {"sha256", geom::sha256_hex(p.base.text)}};
+  json j = provenance_json(version, p.base.name, p.base.file, geom::sha256_hex(p.base.text));
   j["seed"] = r.seed;
   j["status"] = fit_status(r);
   const optimizer::CrossCheckIndependence ind = optimizer::cross_check_independence(p);
@@ -392,9 +372,9 @@ nlohmann::json fit_json(const optimizer::FitProblem& p, const optimizer::FitResu
   j["objective_by_target"] = by_target;
   json cc = json::array();
   for (const auto& c : cross) {
-    json row{{"vehicle", c.vehicle}, {"source", c.source}, {"edr", c.edr}, {"dv_fit_mps", jvec(c.dv_fit_B_mps)},
+    json row{{"vehicle", c.vehicle}, {"source", c.source}, {"edr", c.edr}, {"dv_fit_mps", json_vec(c.dv_fit_B_mps)},
              {"domega_fit_radps", c.domega_fit_radps}, {"note", c.note}};
-    row["dv_edr_mps"] = c.dv_measured_B_mps ? jvec(*c.dv_measured_B_mps) : json(nullptr);
+    row["dv_edr_mps"] = c.dv_measured_B_mps ? json_vec(*c.dv_measured_B_mps) : json(nullptr);
     row["diff_mps"] = c.dv_measured_B_mps ? json((c.dv_fit_B_mps - *c.dv_measured_B_mps).norm()) : json(nullptr);
     row["domega_measured_radps"] = c.domega_measured_radps ? json(*c.domega_measured_radps) : json(nullptr);
     cc.push_back(row);
@@ -417,8 +397,7 @@ std::string fit_trace_svg(const optimizer::FitResult& r) {
   const double l0 = std::floor(std::log10(lo)), l1 = std::max(std::ceil(std::log10(hi)), l0 + 1.0);
   auto X = [&](int i) { return left + pw * (n > 1 ? static_cast<double>(i) / (n - 1) : 0.5); };
   auto Y = [&](double f) { return top + ph * (l1 - std::log10(std::max(f, 1e-6))) / (l1 - l0); };
-  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fixed(W, 0) + "\" height=\"" + fixed(H, 0) +
-                  "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  std::string s = svg_open(fixed(W, 0), fixed(H, 0), "12");
   s += "<text class=\"caption\" x=\"" + fixed(left, 0) + "\" y=\"18\" font-size=\"14\">crashfit fit: convergence</text>\n"
        "<text class=\"caption\" x=\"" + fixed(left, 0) + "\" y=\"34\" fill=\"#444\">objective of each evaluation, grey; best so "
        "far, blue; failed evaluations, red, at the penalty</text>\n";
@@ -463,8 +442,7 @@ std::string fit_profiles_svg(const optimizer::FitProblem& p, const optimizer::Fi
   const double pw = 300, ph = 210, left = 48, right = 14, top = 44, bottom = 36;
   const double W = pw * static_cast<double>(cols), H = ph * static_cast<double>(std::max<std::size_t>(rows, 1));
   const double threshold = r.options.profile_threshold, y_max = 3.0 * threshold;
-  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fixed(W, 0) + "\" height=\"" + fixed(H, 0) +
-                  "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  std::string s = svg_open(fixed(W, 0), fixed(H, 0), "12");
   for (std::size_t i = 0; i < n; ++i) {
     const auto& q = p.parameters[i];
     const optimizer::Profile& pr = r.profiles[i];

@@ -12,6 +12,7 @@
 
 #include "report/markup.h"
 #include "report/table.h"
+#include "report/svg.h"
 #include "uncertainty/mcmc_diagnostics.h"
 
 namespace crashfit::report {
@@ -35,33 +36,14 @@ constexpr double kFontPx = 12.0, kTitlePx = 14.0, kTickPx = 11.0;
 std::string num(double x) { return fixed(x, 2); }
 
 // The opening of a picture, as fit_trace_svg's (no viewBox: html_report's scalable() adds one).
-std::string svg_open(double width, double height) {
-  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fixed(std::ceil(width), 0) + "\" height=\"" +
-         fixed(std::ceil(height), 0) + "\" font-family=\"sans-serif\" font-size=\"" + fixed(kFontPx, 0) +
-         "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+std::string picture_open(double width, double height) {
+  return svg_open(fixed(std::ceil(width), 0), fixed(std::ceil(height), 0), fixed(kFontPx, 0));
 }
 
 std::string no_draws_svg(const std::string& title) {
-  return svg_open(360, 56) + "<text class=\"caption\" x=\"10\" y=\"22\" font-size=\"" + fixed(kTitlePx, 0) + "\">" +
+  return picture_open(360, 56) + "<text class=\"caption\" x=\"10\" y=\"22\" font-size=\"" + fixed(kTitlePx, 0) + "\">" +
          xml_escape(title) + "</text>\n<text class=\"caption\" x=\"10\" y=\"42\" fill=\"#444\">no draws</text>\n</svg>\n";
 }
-
-// The helpers below exist file-local in other pictures (nice_step and tick_label in
-// mc_report.cpp and pulse_report.cpp, each with its own set of steps); these are minimal copies.
-
-// A 1-2-5 step giving about `n` intervals over `span` (> 0).
-double nice_step(double span, int n) {
-  const double raw = span / n;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0}) {
-    if (m * p >= raw) return m * p;
-  }
-  return 10.0 * p;
-}
-
-// Enough decimals to tell ticks `step` apart.
-int decimals_for(double step) { return std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9))); }
-
 
 // Characters of 12 px sans-serif in `width` px (a character averages under 0.54 of the font size,
 // as plan_view.cpp measures).
@@ -309,7 +291,7 @@ std::string corner_plot_svg(const std::vector<PosteriorAxis>& axes, const Corner
   const double top = 10.0 + 1.5 * kTitlePx + 1.4 * kFontPx * static_cast<double>(caption.size()) + 22.0;
   const double height = top + grid + bottom;
 
-  std::string s = svg_open(width, height);
+  std::string s = picture_open(width, height);
   double y_text = 10.0 + kTitlePx;
   s += "<text class=\"caption\" x=\"10\" y=\"" + num(y_text) + "\" font-size=\"" + fixed(kTitlePx, 0) +
        "\">Posterior: " + std::to_string(n) + " draws</text>\n";
@@ -396,7 +378,7 @@ std::string trace_plot_svg(const uncertainty::PosteriorPart& part, const std::ve
   const double top = legend_top + 16.0 * static_cast<double>(legend_lines) + 4.0;
   const double height = top + static_cast<double>(d) * row + bottom;
 
-  std::string s = svg_open(width, height);
+  std::string s = picture_open(width, height);
   double y_text = 10.0 + kTitlePx;
   s += "<text class=\"caption\" x=\"10\" y=\"" + num(y_text) + "\" font-size=\"" + fixed(kTitlePx, 0) +
        "\">Trace of the posterior's ensembles</text>\n";
