@@ -1,6 +1,6 @@
 // `spec = "<id>"` in [[vehicles]]: the entry's measured values fill the vehicle, any key of the
 // file overrides them, and the provenance says which is which.
-#include "scenario/vehicle_spec.h"
+#include "vehicle_spec.h"
 
 #include <gtest/gtest.h>
 

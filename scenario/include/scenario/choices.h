@@ -1,10 +1,10 @@
 #pragma once
 // The choices a scenario file names by a string (docs/scenario-format.md), each defined once: the
-// schema (scenario.h, fit_def.h) stores them and the models that act on them (tire/, sim/,
+// schema (the section headers of scenario.h) stores them and the models that act on them (tire/, sim/,
 // vehicle/) use the same enumerations, including only this header, not the schema. The physics of
 // each choice is documented where it is computed.
 //
-// (This header includes nothing: scenario.h, fit_def.h and the models include it.)
+// (This header includes nothing: the section headers and the models include it.)
 namespace crashfit::scenario {
 
 // What one wheel does after the impact ([vehicles.wheels]; the forces: tire/tire.h).
@@ -33,6 +33,14 @@ enum class ImpactModel {
 enum class CrushPoint {
   MaxCrush,  // "max_crush": the deepest station, on the crushed surface
   Centroid,  // "centroid": the area centroid of the crushed region
+};
+
+// The shape of a distribution: an uncertain input's ([[uncertainty.inputs]] distribution) and a fit
+// parameter's prior ([[fit.parameters]] prior); the sampling: uncertainty/rng.h.
+enum class DistributionKind {
+  Uniform,     // "uniform"
+  Normal,      // "normal", truncated
+  Triangular,  // "triangular"
 };
 
 // The axes an EDR's reading, or the offsets of its position, are given in.

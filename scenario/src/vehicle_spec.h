@@ -1,7 +1,7 @@
 #pragma once
 // `spec = "<id>"` in [[vehicles]]: a measured entry of a spec table (specs/spec_table.h) gives the
 // vehicle the values its [[vehicles]] table leaves out (docs/scenario-format.md, "Vehicle
-// specifications"). The loader (scenario.cpp) writes them into the vehicle's table before reading
+// specifications"). The loader (vehicles.cpp) writes them into the vehicle's table before reading
 // it, so every check of a value written in the file (units, signs, the wheelbase within the
 // length, the CG within the wheelbase) applies to the entry's values too; any key the file gives
 // itself takes the entry's value's place.
@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "scenario/scenario.h"
+#include "scenario/vehicles.h"
 #include "specs/spec_table.h"
 
 namespace crashfit::scenario {

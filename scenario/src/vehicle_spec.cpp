@@ -1,4 +1,4 @@
-#include "scenario/vehicle_spec.h"
+#include "vehicle_spec.h"
 
 #include <algorithm>
 #include <filesystem>

@@ -37,7 +37,7 @@ enum class FitParameterKind {
 // The prior of a free parameter for `crashfit posterior` (inference/event_posterior.h). Every
 // prior is confined to the parameter's bounds: uniform over them unless the file gives a normal
 // (truncated to the bounds) or a triangular (on the bounds, with its mode), as [uncertainty] does.
-enum class FitPriorKind { Uniform, Normal, Triangular };
+using FitPriorKind = DistributionKind;  // scenario/choices.h
 
 struct FitPriorDef {
   FitPriorKind kind = FitPriorKind::Uniform;

@@ -1,4 +1,4 @@
-// The [uncertainty] section of the scenario format (scenario/scenario.cpp, docs/scenario-format.md):
+// The [uncertainty] section of the scenario format (scenario/src/uncertainty.cpp, docs/scenario-format.md):
 // the bundled IPTM file holds the paper's Table 3 in SI, every distribution form reads as
 // documented, and every kind of mistake is an InputError naming file, line and key.
 #include <gtest/gtest.h>
@@ -10,7 +10,6 @@
 
 #include "scenario/scenario.h"
 #include "tests/support/mirror.h"
-#include "uncertainty/corridor.h"
 
 namespace crashfit::scenario {
 namespace {
