@@ -9,3 +9,8 @@ target_include_directories(crashfit_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(crashfit_scenario PUBLIC crashfit_specs crashfit_units crashfit_geom Eigen3::Eigen
                                         PRIVATE tomlplusplus::tomlplusplus)
+# Compile time: each source would parse Eigen (the schema's Vec2) and toml++ again, about 3 s of a
+# 4-5 s file at -O3, so the library is one translation unit (CMake's unity build, as crashfit_app):
+# 13 files compile in about the time the one scenario.cpp took. Their file-local helpers have
+# names of their own for that reason.
+set_target_properties(crashfit_scenario PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
