@@ -6,6 +6,7 @@
 #include "geom/angle.h"
 #include "report/table.h"
 #include "report/vehicles_report.h"
+#include "scenario/names.h"
 
 namespace crashfit::report {
 
@@ -184,7 +185,7 @@ std::string correct_table(const scenario::Scenario& s, const edr::ScenarioCorrec
       const Vec2 diff = e.result.corrected->dv_1_mps - a.dv_mps;
       std::string acc_dv = d.vec(a.dv_mps, Dimension::Speed, 2);
       if (a.dv_uncertainty_mps) acc_dv += " ± " + d.vec(*a.dv_uncertainty_mps, Dimension::Speed, 2);
-      acc.rows.push_back({e.edr->id, a.id, a.frame == scenario::AccelFrame::Global ? "global" : "local", acc_dv,
+      acc.rows.push_back({e.edr->id, a.id, std::string(scenario::name(a.frame)), acc_dv,
                           d.num(diff.x(), Dimension::Speed, 2), d.num(diff.y(), Dimension::Speed, 2)});
     }
   }

@@ -8,6 +8,7 @@
 #include "geom/sha256.h"
 #include "report/markup.h"
 #include "report/table.h"
+#include "scenario/names.h"
 
 namespace crashfit::report {
 
@@ -28,17 +29,8 @@ const char* global_name(scenario::FitGlobalAlgorithm a) {
   }
   return "?";
 }
-const char* local_name(scenario::FitLocalAlgorithm a) {
-  return a == scenario::FitLocalAlgorithm::Sbplx ? "LN_SBPLX" : "LN_BOBYQA";
-}
-const char* profile_name(scenario::FitProfileMode m) {
-  switch (m) {
-    case scenario::FitProfileMode::Reoptimize: return "reoptimize";
-    case scenario::FitProfileMode::Fixed: return "fixed";
-    case scenario::FitProfileMode::None: return "none";
-  }
-  return "?";
-}
+std::string local_name(scenario::FitLocalAlgorithm a) { return std::string(scenario::name(a)); }
+std::string profile_name(scenario::FitProfileMode m) { return std::string(scenario::name(m)); }
 
 // The JSON key suffix of a dimension (CONVENTIONS.md: every dimensional key ends in its unit).
 std::string si_suffix(Dimension d) {

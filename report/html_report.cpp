@@ -19,6 +19,7 @@
 #include "report/simulate_report.h"
 #include "report/table.h"
 #include "report/vehicles_report.h"
+#include "scenario/names.h"
 #include "uncertainty/corridor.h"
 #include "vehicle/outline.h"
 
@@ -94,12 +95,10 @@ std::string wheel_modes(const scenario::VehicleDef& v) {
   std::string out;
   for (std::size_t i = 0; i < v.wheels->size(); ++i) {
     const auto& w = (*v.wheels)[i];
-    std::string mode;
-    switch (w.mode) {
-      case scenario::WheelMode::FreeRolling: mode = "free"; break;
-      case scenario::WheelMode::Braked: mode = "braked " + fixed(w.brake_fraction, 2); break;
-      case scenario::WheelMode::Locked: mode = "locked"; break;
-      case scenario::WheelMode::Gone: mode = "gone"; break;
+    std::string mode(scenario::name(w.mode));
+    if (w.mode == scenario::WheelMode::Braked) {
+      mode += ' ';
+      mode += fixed(w.brake_fraction, 2);
     }
     out += std::string(i ? ", " : "") + std::string(scenario::kWheelNames[i]) + " " + mode;
   }
@@ -398,7 +397,7 @@ std::string summary_section(const CaseResults& c, const Display& d) {
   }
   for (const auto& x : s.evidence.accelerometers) {
     std::string value = x.id + " at " + d.vec(x.r_BA_m, Dimension::Length, 2) + " " + L + ", " +
-                        (x.frame == scenario::AccelFrame::Global ? "global" : "local") + " Δv " + d.vec(x.dv_mps, Dimension::Speed, 2);
+                        std::string(scenario::name(x.frame)) + " Δv " + d.vec(x.dv_mps, Dimension::Speed, 2);
     if (x.dv_uncertainty_mps) value += " ± " + d.vec(*x.dv_uncertainty_mps, Dimension::Speed, 2);
     e.rows.push_back({"accelerometer", x.vehicle, value + " " + V, x.source});
   }

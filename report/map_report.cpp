@@ -8,6 +8,7 @@
 
 #include "report/markup.h"
 #include "report/table.h"
+#include "scenario/names.h"
 #include "vehicle/outline.h"
 
 namespace crashfit::report {
@@ -267,7 +268,7 @@ std::string map_table(const scenario::Scenario& s, const edr::MapTruth& truth, c
   std::string o = s.name + ": EDR position maps (the paper's Figures 27-32) for " + truth.vehicle->name + "\n";
   o += "  true Δv at the CG: (" + sp(truth.accelerometer->dv_mps.x()) + ", " + sp(truth.accelerometer->dv_mps.y()) + ") " + su +
        ", accelerometer \"" + truth.accelerometer->id + "\" (" +
-       (truth.accelerometer->frame == scenario::AccelFrame::Global ? "global" : "local") + ")\n";
+       std::string(scenario::name(truth.accelerometer->frame)) + ")\n";
   o += "  impulse centroid (" + len(truth.r_P_m.x()) + ", " + len(truth.r_P_m.y()) + ") " + lu + ", k² = " +
        fixed(units::from_si(units::from_si(truth.k_sq_m2, lu), lu), 2) + " " + lu + "²\n";  // m² to lu²: once per length
   if (!figs.empty() && figs.front().map.r0_line) {
@@ -312,7 +313,7 @@ nlohmann::json map_json(const scenario::Scenario& s, const edr::MapTruth& truth,
                   {"impulse_centroid_m", jvec(truth.r_P_m)},
                   {"cg_to_front_axle_m", truth.vehicle->cg_to_front_axle_m}};
   j["truth"] = {{"accelerometer", truth.accelerometer->id},
-                {"frame", truth.accelerometer->frame == scenario::AccelFrame::Global ? "global" : "local"},
+                {"frame", std::string(scenario::name(truth.accelerometer->frame))},
                 {"dv_cg_mps", jvec(truth.accelerometer->dv_mps)}};
   j["settings"] = {{"grid_step_m", def.grid_step_m}, {"singular_det_R", def.singular_det_R}};
   if (!figs.empty()) {

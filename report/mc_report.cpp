@@ -8,6 +8,7 @@
 
 #include "report/markup.h"
 #include "report/table.h"
+#include "scenario/names.h"
 #include "uncertainty/corridor.h"
 
 namespace crashfit::report {
@@ -143,14 +144,7 @@ std::string corridor_text(const scenario::CorridorDef& c, const Display& d) {
          "; the true reading uniform within it";
 }
 
-const char* distribution_name(scenario::DistributionKind k) {
-  switch (k) {
-    case scenario::DistributionKind::Uniform: return "uniform";
-    case scenario::DistributionKind::Normal: return "normal";
-    case scenario::DistributionKind::Triangular: return "triangular";
-  }
-  return "?";
-}
+std::string distribution_name(scenario::DistributionKind k) { return std::string(scenario::name(k)); }
 
 Dimension target_dimension(scenario::UncertainTarget k) {
   switch (k) {
@@ -217,7 +211,7 @@ json corridor_json(const scenario::CorridorDef& c) {
           {"offset_mps", c.offset_mps},
           {"lower_fraction", c.lower_fraction},
           {"upper_fraction", c.upper_fraction},
-          {"components", c.components == scenario::CorridorComponents::Both ? "both" : "longitudinal"}};
+          {"components", std::string(scenario::name(c.components))}};
 }
 
 // ±inf as null (JSON has no infinities).
@@ -275,7 +269,7 @@ json input_json(const scenario::UncertainInput& u) {
           {"sigma" + sfx, arr(u.sigma)},
           {"truncate_sigma", u.truncate_sigma},
           {"relative", u.relative},
-          {"axes", u.axes == scenario::EdrAxes::Vehicle ? "vehicle" : "module"},
+          {"axes", std::string(scenario::name(u.axes))},
           {"basis", u.basis}};
 }
 
@@ -333,12 +327,8 @@ constexpr int kPartialFormat = 1;
 scenario::CorridorDef corridor_from(const Reader& rd, const json& j, const std::string& path) {
   scenario::CorridorDef c;
   const std::string model = rd.str(j, "model", path);
-  if (model == "none")
-    c.model = scenario::CorridorModel::None;
-  else if (model == "paper")
-    c.model = scenario::CorridorModel::Paper;
-  else if (model == "custom")
-    c.model = scenario::CorridorModel::Custom;
+  if (const auto m = scenario::parse_name(model, scenario::kCorridorModels))
+    c.model = *m;
   else
     rd.fail(path + "model", "unknown corridor model \"" + model + "\"");
   c.threshold_mps = rd.number(j, "threshold_mps", path);
@@ -346,8 +336,9 @@ scenario::CorridorDef corridor_from(const Reader& rd, const json& j, const std::
   c.lower_fraction = rd.number(j, "lower_fraction", path);
   c.upper_fraction = rd.number(j, "upper_fraction", path);
   const std::string comp = rd.str(j, "components", path);
-  if (comp != "both" && comp != "longitudinal") rd.fail(path + "components", "expected \"both\" or \"longitudinal\"");
-  c.components = comp == "both" ? scenario::CorridorComponents::Both : scenario::CorridorComponents::Longitudinal;
+  const auto components = scenario::parse_name(comp, scenario::kCorridorComponents);
+  if (!components) rd.fail(path + "components", "expected \"both\" or \"longitudinal\"");
+  c.components = *components;
   return c;
 }
 
@@ -371,12 +362,8 @@ scenario::UncertainInput input_from(const Reader& rd, const json& j, const std::
   u.components = static_cast<int>(rd.u64(j, "components", path));
   if (u.components != 1 && u.components != 2) rd.fail(path + "components", "expected 1 or 2");
   const std::string dist = rd.str(j, "distribution", path);
-  if (dist == "uniform")
-    u.distribution = scenario::DistributionKind::Uniform;
-  else if (dist == "normal")
-    u.distribution = scenario::DistributionKind::Normal;
-  else if (dist == "triangular")
-    u.distribution = scenario::DistributionKind::Triangular;
+  if (const auto k = scenario::parse_name(dist, scenario::kDistributionKinds))
+    u.distribution = *k;
   else
     rd.fail(path + "distribution", "unknown distribution \"" + dist + "\"");
   u.relative = rd.boolean(j, "relative", path);
@@ -395,7 +382,7 @@ scenario::UncertainInput input_from(const Reader& rd, const json& j, const std::
   arr("sigma", u.sigma);
   u.truncate_sigma = rd.number(j, "truncate_sigma", path);
   const std::string axes = rd.str(j, "axes", path);
-  u.axes = axes == "module" ? scenario::EdrAxes::Module : scenario::EdrAxes::Vehicle;
+  u.axes = scenario::parse_name(axes, scenario::kEdrAxes).value_or(scenario::EdrAxes::Vehicle);
   u.basis = rd.str(j, "basis", path);
   return u;
 }

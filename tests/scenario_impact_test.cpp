@@ -18,15 +18,7 @@ using test::mirrored;
 // The keys of [impact.object]: a wall's two points, a pole's diameter in the file's unit, a polygon
 // taken from a [[road.obstacles]] entry by name.
 TEST(InlineScenario, FixedObjects) {
-  const std::string head = R"([scenario]
-name = "t"
-units = "si"
-seed = 1
-
-[[vehicles]]
-id = "a"
-name = "Car A"
-mass = "1500 kg"
+  const std::string head = kHeaderAndCarA + R"(mass = "1500 kg"
 length = "4.8 m"
 wheelbase = "2.7 m"
 cg_to_front_axle = "1.1 m"

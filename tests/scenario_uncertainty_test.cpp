@@ -10,10 +10,12 @@
 
 #include "scenario/scenario.h"
 #include "tests/support/mirror.h"
+#include "tests/support/scenario_text.h"
 
 namespace crashfit::scenario {
 namespace {
 
+using namespace fixture;
 using test::mirrored;
 
 constexpr double kIn = 0.0254, kFt = 0.3048, kDeg = std::numbers::pi / 180.0, kKph = 1.0 / 3.6;
@@ -77,29 +79,6 @@ restitution = 0.15
 at_rest = "car"
 
 )" + unc;
-}
-
-int line_of(const std::string& text, const std::string& needle) {
-  const auto pos = text.find(needle);
-  if (pos == std::string::npos) return -1;
-  int line = 1;
-  for (std::size_t i = 0; i < pos; ++i) line += text[i] == '\n';
-  return line;
-}
-
-void expect_error(const std::string& text, const std::string& at, const std::string& key,
-                  std::initializer_list<std::string> parts) {
-  try {
-    (void)parse_scenario(text, "t.toml");
-    ADD_FAILURE() << "no error; expected one at " << key;
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(e.where().file, "t.toml") << what;
-    EXPECT_EQ(e.where().line, line_of(text, at)) << what;
-    EXPECT_EQ(e.where().key, key) << what;
-    for (const std::string& p : parts)
-      EXPECT_NE(e.message().find(p), std::string::npos) << "want: " << p << "\n got: " << what;
-  }
 }
 
 std::string input(const std::string& body) { return "[uncertainty]\n[[uncertainty.inputs]]\n" + body; }
@@ -213,118 +192,118 @@ TEST(UncertaintyInputs, Errors) {
   // Unknown keys, in each table.
   {
     const std::string t = base("[uncertainty]\ntrails = 10\n");
-    expect_error(t, "trails", "uncertainty.trails", {"unknown key", "did you mean \"trials\""});
+    expect_error_at(t, "trails", "uncertainty.trails", {"unknown key", "did you mean \"trials\""});
   }
   {
     const std::string t =
         base(input("target = \"impact.restitution\"\ndistribution = \"uniform\"\nplus_minus = 0.1\nplusminus = 0.1\n"));
-    expect_error(t, "plusminus", "uncertainty.inputs[0].plusminus", {"unknown key", "did you mean \"plus_minus\""});
+    expect_error_at(t, "plusminus", "uncertainty.inputs[0].plusminus", {"unknown key", "did you mean \"plus_minus\""});
   }
   // Trials: type and limit, with the limit in the message.
   {
     const std::string t = base("[uncertainty]\ntrials = 2000000000\n");
-    expect_error(t, "trials", "uncertainty.trials", {"1000000000"});
+    expect_error_at(t, "trials", "uncertainty.trials", {"1000000000"});
     const std::string f = base("[uncertainty]\ntrials = 1e5\n");
-    expect_error(f, "trials", "uncertainty.trials", {"integer"});
+    expect_error_at(f, "trials", "uncertainty.trials", {"integer"});
     const std::string z = base("[uncertainty]\ntrials = 0\n");
-    expect_error(z, "trials", "uncertainty.trials", {"from 1 to"});
+    expect_error_at(z, "trials", "uncertainty.trials", {"from 1 to"});
   }
   // Targets: unknown, with a suggestion; unknown vehicle and EDR ids; a vehicle outside the impact.
   {
     const std::string t = base(input("target = \"impact.restitutio\"\ndistribution = \"uniform\"\nplus_minus = 0.1\n"));
-    expect_error(t, "target", "uncertainty.inputs[0].target",
+    expect_error_at(t, "target", "uncertainty.inputs[0].target",
                  {"unknown target", "did you mean \"impact.restitution\""});
     const std::string v =
         base(input("target = \"vehicles.cra.mass\"\ndistribution = \"uniform\"\nplus_minus = \"1 kg\"\n"));
-    expect_error(v, "target", "uncertainty.inputs[0].target", {"unknown vehicle \"cra\"", "did you mean \"car\""});
+    expect_error_at(v, "target", "uncertainty.inputs[0].target", {"unknown vehicle \"cra\"", "did you mean \"car\""});
     const std::string e =
         base(input("target = \"vehicles.car.edrs.B.position\"\ndistribution = \"uniform\"\nplus_minus = [\"1 in\", \"1 "
                    "in\"]\naxes = \"vehicle\"\n"));
-    expect_error(e, "target", "uncertainty.inputs[0].target", {"no EDR \"B\"", "\"A\", \"N\""});
+    expect_error_at(e, "target", "uncertainty.inputs[0].target", {"no EDR \"B\"", "\"A\", \"N\""});
     const std::string b = base(
         input("target = \"vehicles.bystander.yaw_inertia\"\ndistribution = \"uniform\"\nplus_minus_percent = 5\n"));
-    expect_error(b, "target", "uncertainty.inputs[0].target", {"not in the impact"});
+    expect_error_at(b, "target", "uncertainty.inputs[0].target", {"not in the impact"});
   }
   // Units and dimension per target.
   {
     const std::string t =
         base(input("target = \"impact.heading_2_in_1\"\ndistribution = \"uniform\"\nplus_minus = \"5 ft\"\n"));
-    expect_error(t, "plus_minus", "uncertainty.inputs[0].plus_minus", {"wrong dimension"});
+    expect_error_at(t, "plus_minus", "uncertainty.inputs[0].plus_minus", {"wrong dimension"});
     const std::string n =
         base(input("target = \"impact.heading_2_in_1\"\ndistribution = \"uniform\"\nplus_minus = 5\n"));
-    expect_error(n, "plus_minus", "uncertainty.inputs[0].plus_minus", {"missing unit"});
+    expect_error_at(n, "plus_minus", "uncertainty.inputs[0].plus_minus", {"missing unit"});
     const std::string r =
         base(input("target = \"impact.restitution\"\ndistribution = \"uniform\"\nplus_minus = \"0.1 m\"\n"));
-    expect_error(r, "plus_minus", "uncertainty.inputs[0].plus_minus", {"bare number"});
+    expect_error_at(r, "plus_minus", "uncertainty.inputs[0].plus_minus", {"bare number"});
     const std::string v =
         base(input("target = \"impact.centroid_1\"\ndistribution = \"uniform\"\nplus_minus = \"4 in\"\n"));
-    expect_error(v, "plus_minus", "uncertainty.inputs[0].plus_minus", {"2-vector", "[x, y]"});
+    expect_error_at(v, "plus_minus", "uncertainty.inputs[0].plus_minus", {"2-vector", "[x, y]"});
     const std::string s =
         base(input("target = \"impact.restitution\"\ndistribution = \"uniform\"\nplus_minus = [0.1, 0.1]\n"));
-    expect_error(s, "plus_minus", "uncertainty.inputs[0].plus_minus", {"scalar"});
+    expect_error_at(s, "plus_minus", "uncertainty.inputs[0].plus_minus", {"scalar"});
     const std::string e =
         base(input("target = \"vehicles.car.edrs.A.position\"\ndistribution = \"uniform\"\nplus_minus = [\"4 in\", \"2 "
                    "deg\"]\naxes = \"vehicle\"\n"));
-    expect_error(e, "plus_minus", "uncertainty.inputs[0].plus_minus[1]", {"wrong dimension"});
+    expect_error_at(e, "plus_minus", "uncertainty.inputs[0].plus_minus[1]", {"wrong dimension"});
   }
   // Percentages only for inertias and masses (restitution's ± is absolute).
   {
     const std::string t =
         base(input("target = \"impact.restitution\"\ndistribution = \"uniform\"\nplus_minus_percent = 10\n"));
-    expect_error(t, "plus_minus_percent", "uncertainty.inputs[0].plus_minus_percent",
+    expect_error_at(t, "plus_minus_percent", "uncertainty.inputs[0].plus_minus_percent",
                  {"only read for a yaw inertia or a mass", "absolute"});
     const std::string p =
         base(input("target = \"vehicles.car.yaw_inertia\"\ndistribution = \"uniform\"\nplus_minus_percent = 120\n"));
-    expect_error(p, "plus_minus_percent", "uncertainty.inputs[0].plus_minus_percent", {"[0, 100)"});
+    expect_error_at(p, "plus_minus_percent", "uncertainty.inputs[0].plus_minus_percent", {"[0, 100)"});
   }
   // Negative widths and bad ranges.
   {
     const std::string t =
         base(input("target = \"impact.heading_2_in_1\"\ndistribution = \"uniform\"\nplus_minus = \"-5 deg\"\n"));
-    expect_error(t, "plus_minus", "uncertainty.inputs[0].plus_minus", {"zero or positive"});
+    expect_error_at(t, "plus_minus", "uncertainty.inputs[0].plus_minus", {"zero or positive"});
     const std::string s =
         base(input("target = \"impact.heading_2_in_1\"\ndistribution = \"normal\"\nsigma = \"-1 deg\"\n"));
-    expect_error(s, "sigma", "uncertainty.inputs[0].sigma", {"zero or positive"});
+    expect_error_at(s, "sigma", "uncertainty.inputs[0].sigma", {"zero or positive"});
     const std::string b = base(
         input("target = \"impact.heading_2_in_1\"\ndistribution = \"uniform\"\nrange = [\"2 deg\", \"-2 deg\"]\n"));
-    expect_error(b, "range", "uncertainty.inputs[0].range", {"backwards"});
+    expect_error_at(b, "range", "uncertainty.inputs[0].range", {"backwards"});
     const std::string z =
         base(input("target = \"impact.heading_2_in_1\"\ndistribution = \"uniform\"\nrange = [\"1 deg\", \"2 deg\"]\n"));
-    expect_error(z, "range", "uncertainty.inputs[0].range", {"does not contain the best value"});
+    expect_error_at(z, "range", "uncertainty.inputs[0].range", {"does not contain the best value"});
     const std::string v =
         base(input("target = \"impact.centroid_2\"\ndistribution = \"uniform\"\nrange = [\"-1 ft\", \"0 ft\"]\n"));
-    expect_error(v, "range", "uncertainty.inputs[0].range", {"one [low, high] per component"});
+    expect_error_at(v, "range", "uncertainty.inputs[0].range", {"one [low, high] per component"});
   }
   // Width keys that do not fit the distribution, or none, or two.
   {
     const std::string t =
         base(input("target = \"impact.heading_2_in_1\"\ndistribution = \"normal\"\nplus_minus = \"5 deg\"\n"));
-    expect_error(t, "plus_minus", "uncertainty.inputs[0].plus_minus", {"give sigma"});
+    expect_error_at(t, "plus_minus", "uncertainty.inputs[0].plus_minus", {"give sigma"});
     const std::string m = base(input("target = \"impact.heading_2_in_1\"\ndistribution = \"uniform\"\n"));
-    expect_error(m, "[[uncertainty.inputs]]", "uncertainty.inputs[0]", {"missing width"});
+    expect_error_at(m, "[[uncertainty.inputs]]", "uncertainty.inputs[0]", {"missing width"});
     const std::string two =
         base(input("target = \"impact.heading_2_in_1\"\ndistribution = \"uniform\"\nplus_minus = \"5 deg\"\nrange = "
                    "[\"-1 deg\", \"0 deg\"]\n"));
-    expect_error(two, "range", "uncertainty.inputs[0].range", {"more than one width"});
+    expect_error_at(two, "range", "uncertainty.inputs[0].range", {"more than one width"});
     const std::string tr = base(
         input("target = \"impact.heading_2_in_1\"\ndistribution = \"normal\"\nsigma = \"1 deg\"\ntruncate = 0.5\n"));
-    expect_error(tr, "truncate", "uncertainty.inputs[0].truncate", {"[1, 10]"});
+    expect_error_at(tr, "truncate", "uncertainty.inputs[0].truncate", {"[1, 10]"});
     const std::string d =
         base(input("target = \"impact.heading_2_in_1\"\ndistribution = \"lognormal\"\nplus_minus = \"5 deg\"\n"));
-    expect_error(d, "distribution", "uncertainty.inputs[0].distribution", {"\"uniform\", \"normal\", \"triangular\""});
+    expect_error_at(d, "distribution", "uncertainty.inputs[0].distribution", {"\"uniform\", \"normal\", \"triangular\""});
   }
   // Axes: required for an EDR position, refused elsewhere; "module" needs the mounting yaw.
   {
     const std::string t = base(input(
         "target = \"vehicles.car.edrs.A.position\"\ndistribution = \"uniform\"\nplus_minus = [\"4 in\", \"2 in\"]\n"));
-    expect_error(t, "[[uncertainty.inputs]]", "uncertainty.inputs[0].axes", {"missing required key \"axes\""});
+    expect_error_at(t, "[[uncertainty.inputs]]", "uncertainty.inputs[0].axes", {"missing required key \"axes\""});
     const std::string n =
         base(input("target = \"vehicles.car.edrs.N.position\"\ndistribution = \"uniform\"\nplus_minus = [\"4 in\", \"2 "
                    "in\"]\naxes = \"module\"\n"));
-    expect_error(n, "axes = \"module\"", "uncertainty.inputs[0].axes", {"mounting_yaw"});
+    expect_error_at(n, "axes = \"module\"", "uncertainty.inputs[0].axes", {"mounting_yaw"});
     const std::string r = base(input(
         "target = \"impact.restitution\"\ndistribution = \"uniform\"\nplus_minus = 0.1\naxes = \"vehicle\" # here\n"));
-    expect_error(r, "axes = \"vehicle\" # here", "uncertainty.inputs[0].axes", {"only read for an EDR position"});
+    expect_error_at(r, "axes = \"vehicle\" # here", "uncertainty.inputs[0].axes", {"only read for an EDR position"});
   }
   // Duplicate targets name the first one's line.
   {
@@ -332,25 +311,25 @@ TEST(UncertaintyInputs, Errors) {
     const std::string t = base(input(one) +
                                "[[uncertainty.inputs]]\ntarget = \"impact.restitution\" # again\ndistribution = "
                                "\"uniform\"\nplus_minus = 0.05\n");
-    expect_error(t, "target = \"impact.restitution\" # again", "uncertainty.inputs[1].target",
+    expect_error_at(t, "target = \"impact.restitution\" # again", "uncertainty.inputs[1].target",
                  {"duplicate target", "line " + std::to_string(line_of(t, "[[uncertainty.inputs]]"))});
   }
   // The corridor.
   {
     const std::string t = base("[uncertainty]\n[uncertainty.corridor]\nmodel = \"paper\"\nthreshold = \"3 kph\"\n");
-    expect_error(t, "threshold", "uncertainty.corridor.threshold", {"fixed by model = \"paper\""});
+    expect_error_at(t, "threshold", "uncertainty.corridor.threshold", {"fixed by model = \"paper\""});
     const std::string c = base(
         "[uncertainty]\n[uncertainty.corridor]\nmodel = \"custom\"\nthreshold = \"3 kph\"\noffset = \"2 "
         "kph\"\nlower_percent = 10\n");
-    expect_error(c, "[uncertainty.corridor]", "uncertainty.corridor.upper_percent", {"missing required key"});
+    expect_error_at(c, "[uncertainty.corridor]", "uncertainty.corridor.upper_percent", {"missing required key"});
     const std::string u = base(
         "[uncertainty]\n[uncertainty.corridor]\nmodel = \"custom\"\nthreshold = 3\noffset = \"2 kph\"\nlower_percent = "
         "10\nupper_percent = 17\n");
-    expect_error(u, "threshold", "uncertainty.corridor.threshold", {"missing unit"});
+    expect_error_at(u, "threshold", "uncertainty.corridor.threshold", {"missing unit"});
     const std::string n = base("[uncertainty]\n[uncertainty.corridor]\nmodel = \"none\"\ncomponents = \"both\"\n");
-    expect_error(n, "components", "uncertainty.corridor.components", {"not read with model = \"none\""});
+    expect_error_at(n, "components", "uncertainty.corridor.components", {"not read with model = \"none\""});
     const std::string k = base("[uncertainty]\n[uncertainty.corridor]\nmodel = \"paper\"\ncomponents = \"lateral\"\n");
-    expect_error(k, "components", "uncertainty.corridor.components", {"\"both\", \"longitudinal\""});
+    expect_error_at(k, "components", "uncertainty.corridor.components", {"\"both\", \"longitudinal\""});
   }
 }
 

@@ -28,22 +28,15 @@ void read_evidence(const Table& t, Scenario& s) {
   check_keys(t, kEvidenceKeys);
   Evidence& ev = s.evidence;
 
-  for (const Table& et : array_of_tables(t, "impact_speed", "[[evidence.impact_speed]]", kMaxEvidencePerKind)) {
-    check_keys(et, kImpactSpeedKeys);
-    ImpactSpeedEvidence e;
-    e.where = table_location(et);
+  read_each(t, "impact_speed", "[[evidence.impact_speed]]", kMaxEvidencePerKind, kImpactSpeedKeys, ev.impact_speeds, [&](const Table& et, ImpactSpeedEvidence& e) {
     e.vehicle = req_vehicle_ref(et, "vehicle", s);
     const Quantity q = req_quantity(et, "speed", Dimension::Speed);
     require_non_negative(q, "an impact speed");
     e.speed_mps = q.si;
     e.source = req_text(et, "source", kSourceExample);
-    ev.impact_speeds.push_back(std::move(e));
-  }
+  });
 
-  for (const Table& et : array_of_tables(t, "rest", "[[evidence.rest]]", kMaxEvidencePerKind)) {
-    check_keys(et, kRestKeys);
-    RestEvidence e;
-    e.where = table_location(et);
+  read_each(t, "rest", "[[evidence.rest]]", kMaxEvidencePerKind, kRestKeys, ev.rests, [&](const Table& et, RestEvidence& e) {
     e.vehicle = req_vehicle_ref(et, "vehicle", s);
     e.position_W_m = opt_vec2(et, "position", Dimension::Length);
     if (auto q = opt_quantity(et, "heading", Dimension::Angle)) e.heading_rad = q->si;
@@ -58,13 +51,9 @@ void read_evidence(const Table& t, Scenario& s) {
            "heading, cg_displacement, rotation");
     }
     e.source = req_text(et, "source", "total station survey");
-    ev.rests.push_back(std::move(e));
-  }
+  });
 
-  for (const Table& et : array_of_tables(t, "accelerometer", "[[evidence.accelerometer]]", kMaxEvidencePerKind)) {
-    check_keys(et, kAccelKeys);
-    AccelerometerEvidence e;
-    e.where = table_location(et);
+  read_each(t, "accelerometer", "[[evidence.accelerometer]]", kMaxEvidencePerKind, kAccelKeys, ev.accelerometers, [&](const Table& et, AccelerometerEvidence& e) {
     e.id = req_id(et, "id", "cg");
     e.vehicle = req_vehicle_ref(et, "vehicle", s);
     for (const AccelerometerEvidence& other : ev.accelerometers) {
@@ -89,13 +78,9 @@ void read_evidence(const Table& t, Scenario& s) {
       e.dv_uncertainty_mps = *u;
     }
     e.source = req_text(et, "source", "laboratory accelerometer at the CG");
-    ev.accelerometers.push_back(std::move(e));
-  }
+  });
 
-  for (const Table& et : array_of_tables(t, "yaw_rate", "[[evidence.yaw_rate]]", kMaxEvidencePerKind)) {
-    check_keys(et, kYawRateKeys);
-    YawRateEvidence e;
-    e.where = table_location(et);
+  read_each(t, "yaw_rate", "[[evidence.yaw_rate]]", kMaxEvidencePerKind, kYawRateKeys, ev.yaw_rates, [&](const Table& et, YawRateEvidence& e) {
     e.vehicle = req_vehicle_ref(et, "vehicle", s);
     if (auto q = opt_quantity(et, "peak", Dimension::AngularRate)) e.peak_radps = q->si;
     if (auto q = opt_quantity(et, "pulse_rotation", Dimension::Angle)) e.pulse_rotation_rad = q->si;
@@ -106,13 +91,9 @@ void read_evidence(const Table& t, Scenario& s) {
            "pulse_rotation, total_rotation (such as \"12.3 deg\")");
     }
     e.source = req_text(et, "source", "rate gyro");
-    ev.yaw_rates.push_back(std::move(e));
-  }
+  });
 
-  for (const Table& et : array_of_tables(t, "crush", "[[evidence.crush]]", kMaxEvidencePerKind)) {
-    check_keys(et, kCrushKeys);
-    CrushProfileEvidence e;
-    e.where = table_location(et);
+  read_each(t, "crush", "[[evidence.crush]]", kMaxEvidencePerKind, kCrushKeys, ev.crush_profiles, [&](const Table& et, CrushProfileEvidence& e) {
     e.vehicle = req_vehicle_ref(et, "vehicle", s);
     e.label = req_text(et, "label", "contact damage only");
     e.side = req_enum(et, "side", kSides);
@@ -144,8 +125,7 @@ void read_evidence(const Table& t, Scenario& s) {
       e.depths_m.push_back(c.si);
     }
     e.source = req_text(et, "source", "hand measurements");
-    ev.crush_profiles.push_back(std::move(e));
-  }
+  });
 }
 
 }  // namespace crashfit::scenario::detail

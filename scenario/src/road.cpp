@@ -27,23 +27,15 @@ RoadDef read_road(const Table& t) {
   RoadDef r;
   r.where = table_location(t);
   r.friction = friction_value(t, "friction");
-  for (const Table& zt : array_of_tables(t, "zones", "[[road.zones]]", kMaxRoadPolygons)) {
-    check_keys(zt, kZoneKeys);
-    FrictionZoneDef z;
-    z.where = table_location(zt);
+  read_each(t, "zones", "[[road.zones]]", kMaxRoadPolygons, kZoneKeys, r.zones, [&](const Table& zt, FrictionZoneDef& z) {
     z.name = req_text(zt, "name", "grass verge");
     z.friction = friction_value(zt, "friction");
     z.polygon_W_m = req_polygon(zt, "polygon");
-    r.zones.push_back(std::move(z));
-  }
-  for (const Table& ot : array_of_tables(t, "obstacles", "[[road.obstacles]]", kMaxRoadPolygons)) {
-    check_keys(ot, kObstacleKeys);
-    ObstacleDef o;
-    o.where = table_location(ot);
+  });
+  read_each(t, "obstacles", "[[road.obstacles]]", kMaxRoadPolygons, kObstacleKeys, r.obstacles, [&](const Table& ot, ObstacleDef& o) {
     o.name = req_text(ot, "name", "utility pole");
     o.polygon_W_m = req_polygon(ot, "polygon");
-    r.obstacles.push_back(std::move(o));
-  }
+  });
   return r;
 }
 

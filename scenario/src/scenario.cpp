@@ -47,7 +47,7 @@ Scenario read_document(toml::table& doc, std::string_view text, const std::strin
   if (vehicles.empty()) {
     fail(key_location(root, "vehicles"), "no vehicles: expected at least one [[vehicles]] table");
   }
-  // The spec table that `spec` keys name (scenario/vehicle_spec.h).
+  // The spec table that `spec` keys name (src/vehicle_spec.h).
   const Table header = *opt_table(root, "scenario", "[scenario]");
   const std::optional<specs::SpecTable> user_specs = user_spec_table(
       spec_table, opt_string(header, "vehicles", "our-fleet.csv"), key_location(header, "vehicles"), file);

@@ -14,6 +14,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "geom/frames.h"
@@ -128,6 +129,20 @@ std::optional<Table> opt_table(const Table& parent, std::string_view key, const 
 // required. More than max_count tables is refused at the first one over the limit.
 std::vector<Table> array_of_tables(const Table& parent, std::string_view key, const std::string& header,
                                    std::size_t max_count = std::numeric_limits<std::size_t>::max());
+
+// Each table of the [[key]] array of tables in t (at most max_count): its keys checked against
+// `keys`, its location set, then `read(table, entry)`, and the entry appended to `out`.
+template <class Entry, std::size_t N, class Read>
+void read_each(const Table& t, std::string_view key, const std::string& header, std::size_t max_count,
+               const std::array<std::string_view, N>& keys, std::vector<Entry>& out, Read read) {
+  for (const Table& et : array_of_tables(t, key, header, max_count)) {
+    check_keys(et, keys);
+    Entry e;
+    e.where = table_location(et);
+    read(et, e);
+    out.push_back(std::move(e));
+  }
+}
 
 // The TOML document of a file's text; a syntax error is an InputError at its line and column.
 toml::table parse_toml(std::string_view text, const std::string& file);

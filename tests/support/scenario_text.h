@@ -41,8 +41,8 @@ inline std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-// A minimal valid scenario; error tests change one thing in it.
-inline const std::string kBase = R"([scenario]
+// The [scenario] table and the first vehicle's id and name, which every inline scenario starts with.
+inline const std::string kHeaderAndCarA = R"([scenario]
 name = "t"
 units = "si"
 seed = 1
@@ -50,7 +50,10 @@ seed = 1
 [[vehicles]]
 id = "a"
 name = "Car A"
-weight = "2832 lbf"
+)";
+
+// A minimal valid scenario; error tests change one thing in it.
+inline const std::string kBase = kHeaderAndCarA + R"(weight = "2832 lbf"
 front_axle_weight = "1806 lbf"
 rear_axle_weight = "1026 lbf"
 length = "190 in"
@@ -131,6 +134,21 @@ inline void expect_error(const std::string& text, int line, const std::string& k
     for (const std::string& p : parts)
       EXPECT_NE(e.message().find(p), std::string::npos) << "want: " << p << "\n got: " << what;
   }
+}
+
+// 1-based line of the first occurrence of `needle` in `text`; -1 if it is not there.
+inline int line_of(const std::string& text, const std::string& needle) {
+  const auto pos = text.find(needle);
+  if (pos == std::string::npos) return -1;
+  int line = 1;
+  for (std::size_t i = 0; i < pos; ++i) line += text[i] == '\n';
+  return line;
+}
+
+// expect_error at the line where `at` first occurs.
+inline void expect_error_at(const std::string& text, const std::string& at, const std::string& key,
+                            std::initializer_list<std::string> parts) {
+  expect_error(text, line_of(text, at), key, parts);
 }
 
 // [vehicles.wheels], [road] and [trajectory]: what the trajectory to rest reads.

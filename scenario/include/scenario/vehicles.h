@@ -44,7 +44,7 @@ inline constexpr std::array<std::string_view, 4> kWheelNames = {"front_left", "f
                                                                 "rear_right"};
 
 // Where a vehicle's values came from when its [[vehicles]] table names a spec table entry
-// (`spec = "<id>"`; scenario/vehicle_spec.h, docs/scenario-format.md "Vehicle specifications").
+// (`spec = "<id>"`; scenario/src/vehicle_spec.h, docs/scenario-format.md "Vehicle specifications").
 struct SpecProvenance {
   std::string id;      // the entry's id: the vehicle number, e.g. "V162"
   std::string entry;   // e.g. "1988 Ford Taurus, 4S, no occupants"
