@@ -21,7 +21,7 @@ McResult mc_from_partial_json(const nlohmann::json& j, const std::string& file, 
 // The names the JSON gives a distribution ("uniform", "normal", "triangular") and an input's kind
 // ("heading_2_in_1", "restitution", "centroid_1", "centroid_2", "yaw_inertia", "mass",
 // "edr_position"), and the dimension of an input's offsets (Length for positions).
-const char* distribution_name(scenario::DistributionKind k);
+std::string distribution_name(scenario::DistributionKind k);
 const char* input_kind_name(scenario::UncertainTarget k);
 units::Dimension input_dimension(scenario::UncertainTarget k);
 
