@@ -21,3 +21,7 @@ add_executable(crashfit main.cpp)
 target_link_libraries(crashfit PRIVATE crashfit_app)
 # At the top of the build tree, where the README runs it: build/crashfit.
 set_target_properties(crashfit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Under the sanitizers the commands compile at -O0, as report/ does (report/CMakeLists.txt).
+if(CRASHFIT_SANITIZE)
+  target_compile_options(crashfit_app PRIVATE -O0)
+endif()

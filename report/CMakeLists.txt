@@ -27,3 +27,11 @@ target_sources(crashfit_report PRIVATE fit_report.cpp)  # crashfit fit: report/f
 target_link_libraries(crashfit_report PUBLIC crashfit_optimizer crashfit_inference)
 crashfit_precompile_headers(crashfit_report <nlohmann/json.hpp>)
 target_sources(crashfit_report PRIVATE posterior_plots.cpp)  # the posterior's corner and trace plots: report/posterior_plots.cpp
+# Under the sanitizers the text and picture formatting compiles at -O0, as the test programs do
+# (tests/CMakeLists.txt): at -O1 with ASan this library was a third of the sanitizer build's
+# compile time (134 of 440 processor-seconds of the libraries, measured 2026-12-22), and -O0
+# compiles a report source in about 0.6 of the time. The sanitizers check every line either way;
+# the numerical libraries keep the build type's optimisation.
+if(CRASHFIT_SANITIZE)
+  target_compile_options(crashfit_report PRIVATE -O0)
+endif()
