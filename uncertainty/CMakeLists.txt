@@ -5,7 +5,7 @@
 # results (JSON for shards), the diagnostics, simulation-based calibration (docs/posterior-design.md).
 find_package(TBB REQUIRED)
 add_library(crashfit_uncertainty monte_carlo.cpp corridor.cpp histogram.cpp cuts.cpp
-  mcmc_diagnostics.cpp ensemble_sampler.cpp posterior_part.cpp sbc.cpp mc_shard.cpp)
+  mcmc_diagnostics.cpp ensemble_sampler.cpp posterior_part.cpp sbc.cpp mc_shard.cpp study.cpp)
 target_include_directories(crashfit_uncertainty PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crashfit_uncertainty PUBLIC crashfit_sim crashfit_edr crashfit_vehicle crashfit_scenario Eigen3::Eigen)
 # The shard file's interface (mc_shard.h) is JSON.

@@ -12,7 +12,6 @@
 #include <numbers>
 
 #include "sim/event.h"
-#include "geom/sha256.h"
 #include "vehicle/inertia.h"
 
 namespace crashfit::uncertainty {
@@ -308,10 +307,7 @@ CutsResult run_cuts(const CutsPlan& plan, const CutsConfig& cfg) {
 CutsResult run_cuts(const scenario::Scenario& s, const CutsConfig& cfg) {
   const CutsPlan plan = make_cuts_plan(s);
   CutsResult res = run_cuts(plan, cfg);
-  res.scenario_name = s.name;
-  res.scenario_file = s.file;
-  res.scenario_sha256 = geom::sha256_hex(s.text);
-  res.display = s.display;
+  static_cast<StudyHeader&>(res) = study_header(s);
   return res;
 }
 
@@ -366,11 +362,7 @@ WeightedResult run_weighted(const scenario::Scenario& s, const McConfig& cfg) {
   }
   const CutsPlan cp = make_cuts_plan(s);
   WeightedResult res;
-  res.scenario_name = s.name;
-  res.scenario_file = s.file;
-  res.scenario_sha256 = geom::sha256_hex(s.text);
-  res.display = s.display;
-  res.seed = s.seed;
+  static_cast<StudyHeader&>(res) = study_header(s);
   res.trials = cfg.trials;
   res.corridors = cfg.corridors;
   res.targets = cp.targets;

@@ -124,12 +124,7 @@ struct CutsConfig {
   CutsDef def = cuts_defaults();
 };
 
-struct CutsResult {
-  std::string scenario_name;
-  std::string scenario_file;
-  std::string scenario_sha256;
-  units::DisplaySystem display = units::DisplaySystem::US;
-  std::uint64_t seed = 0;
+struct CutsResult : StudyHeader {
   std::uint64_t samples = 0;
   std::uint64_t accepted = 0;
   std::uint64_t not_at_rest = 0;
@@ -185,12 +180,7 @@ struct WeightedRun {
   std::optional<WeightedStats> closing_speed_posterior;  // likelihood-weighted
 };
 
-struct WeightedResult {
-  std::string scenario_name;
-  std::string scenario_file;
-  std::string scenario_sha256;
-  units::DisplaySystem display = units::DisplaySystem::US;
-  std::uint64_t seed = 0;
+struct WeightedResult : StudyHeader {
   std::uint64_t trials = 0;
   std::vector<scenario::CorridorDef> corridors;
   std::vector<RestTarget> targets;

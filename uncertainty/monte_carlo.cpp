@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <numbers>
 
-#include "geom/sha256.h"
 #include "vehicle/inertia.h"
 
 namespace crashfit::uncertainty {
@@ -470,11 +469,7 @@ McResult run_monte_carlo(const scenario::Scenario& s, const McConfig& cfg) {
   const Plan plan = make_plan(s, cfg.corridors, cfg.cut, cfg.def.correction);
 
   McResult res;
-  res.scenario_name = s.name;
-  res.scenario_file = s.file;
-  res.scenario_sha256 = geom::sha256_hex(s.text);
-  res.display = s.display;
-  res.seed = s.seed;
+  static_cast<StudyHeader&>(res) = study_header(s);
   res.total_trials = cfg.trials;
   res.shard = cfg.shard;
   res.begin = shard_begin(cfg.trials, cfg.shard);
