@@ -10,6 +10,7 @@
 #include "geom/angle.h"
 #include "geom/polygon.h"
 #include "edr/scenario_correction.h"
+#include "scenario/names.h"
 #include "vehicle/crush_profile.h"
 #include "vehicle/inertia.h"
 
@@ -32,22 +33,6 @@ std::string vehicle_list(const scenario::Scenario& s) {
   std::string out;
   for (const auto& v : s.vehicles) out += (out.empty() ? "\"" : ", \"") + v.id + "\"";
   return out;
-}
-
-const char* kind_name(FitParameterKind k) {
-  switch (k) {
-    case FitParameterKind::Speed: return "speed";
-    case FitParameterKind::Heading: return "heading";
-    case FitParameterKind::ImpactOffset: return "impact_offset";
-    case FitParameterKind::ContactAngle: return "contact_angle";
-    case FitParameterKind::Restitution: return "restitution";
-    case FitParameterKind::Friction: return "friction";
-    case FitParameterKind::RoadFriction: return "road_friction";
-    case FitParameterKind::Brake: return "brake";
-    case FitParameterKind::Steer: return "steer";
-    case FitParameterKind::YawInertia: return "yaw_inertia";
-  }
-  return "?";
 }
 
 Dimension kind_dimension(FitParameterKind k) {
@@ -186,7 +171,7 @@ FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitDef&
     Parameter q;
     q.def = d;
     q.dimension = kind_dimension(d.kind);
-    const std::string kind = kind_name(d.kind);
+    const std::string kind(scenario::name(d.kind));
     if (!std::isfinite(d.initial) || !std::isfinite(d.lower) || !std::isfinite(d.upper)) {
       throw InputError(at(b, d.where, std::isfinite(d.initial) ? "bounds" : "initial"),
                        "parameter \"" + kind + "\" needs a finite initial value and finite bounds [lower, upper]");
@@ -322,6 +307,7 @@ FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitDef&
       throw InputError(at(b, d.where, d.sigma_position_m ? "sigma_position" : d.sigma_heading_rad ? "sigma_heading" : d.sigma_displacement_m ? "sigma_displacement" : "sigma_rotation"),
                        "only a rest target has per-component σ keys; this target takes sigma");
     }
+    t.name = d.vehicle + "." + std::string(scenario::name(d.kind));  // an EDR's target names its EDR (below)
     switch (d.kind) {
       case FitTargetKind::Rest: {
         for (std::size_t i = 0; i < b.evidence.rests.size() && t.rest_index < 0; ++i) {
@@ -338,13 +324,11 @@ FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitDef&
           require_tolerance(b, d.tolerance_displacement_m, d.where, "tolerance_displacement", "\"1 ft\"");
         }
         if (rest.rotation_rad) require_tolerance(b, d.tolerance_rotation_rad, d.where, "tolerance_rotation", "\"5 deg\"");
-        t.name = d.vehicle + ".rest";
         break;
       }
       case FitTargetKind::PathPoint:
         if (!d.point_W_m) throw InputError(at(b, d.where, "point"), "missing key: a path_point target needs point = [\"X\", \"Y\"]");
         require_tolerance(b, d.tolerance, d.where, "tolerance", "\"1 ft\"");
-        t.name = d.vehicle + ".path_point";
         break;
       case FitTargetKind::ImpactPoint: {
         const auto* c = find_crush(b, d.vehicle, d.crush);
@@ -355,23 +339,19 @@ FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitDef&
         const vehicle::CrushGeometry g = vehicle::crush_geometry(*c, v);
         t.crush_point_B_m = vehicle::crush_point(g, d.point);
         require_tolerance(b, d.tolerance, d.where, "tolerance", "\"2 in\"");
-        t.name = d.vehicle + ".impact_point";
         break;
       }
       case FitTargetKind::Dv:
         if (!d.dv_B_mps) throw InputError(at(b, d.where, "dv"), "missing key: a dv target needs dv = [\"x\", \"y\"] (vehicle frame)");
         require_tolerance(b, d.tolerance, d.where, "tolerance", "\"0.5 mph\"");
-        t.name = d.vehicle + ".dv";
         break;
       case FitTargetKind::Domega:
         if (!d.domega_radps) throw InputError(at(b, d.where, "domega"), "missing key: a domega target needs domega = \"... deg/s\"");
         require_tolerance(b, d.tolerance, d.where, "tolerance", "\"5 deg/s\"");
-        t.name = d.vehicle + ".domega";
         break;
       case FitTargetKind::Speed:
         if (!d.speed_mps) throw InputError(at(b, d.where, "speed"), "missing key: a speed target needs speed = \"... mph\" (the recorded pre-crash speed)");
         require_tolerance(b, d.tolerance, d.where, "tolerance", "\"2 mph\"");
-        t.name = d.vehicle + ".speed";
         break;
       case FitTargetKind::EdrDv: {
         if (d.edr.empty()) throw InputError(at(b, d.where, "edr"), "missing key: an edr_dv target needs edr = \"<id>\", one of " + edr_ids(v));
@@ -405,7 +385,6 @@ FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitDef&
           throw InputError(at(b, d.where, "upper"), "a bound target needs lower <= upper");
         }
         require_tolerance(b, d.tolerance, d.where, "tolerance", "a value in the quantity's unit");
-        t.name = d.vehicle + ".bound";
         break;
     }
     p.targets.push_back(std::move(t));

@@ -40,22 +40,7 @@ enum Column : int {
 }
 
 // A field for a message: quoted, control characters escaped, long values cut.
-std::string quoted(std::string_view s) {
-  constexpr std::size_t kMax = 60;
-  std::string out = "\"";
-  for (std::size_t i = 0; i < s.size() && i < kMax; ++i) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    if (c < 0x20 || c == 0x7f) {
-      std::array<char, 8> buf{};
-      std::snprintf(buf.data(), buf.size(), "\\x%02x", c);
-      out += buf.data();
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  if (s.size() > kMax) out += "...";
-  return out + "\"";
-}
+std::string quoted(std::string_view s) { return quote_for_message(s, 60, false); }
 
 std::string_view trim(std::string_view s) {
   const auto b = s.find_first_not_of(" \t");

@@ -59,5 +59,18 @@ TEST(ComputationError, CarriesItsMessage) {
   EXPECT_EQ(std::string(e.what()), "singular matrix");
 }
 
+// A value in a message: quoted, control characters as \xNN, quotes and backslashes escaped only
+// when asked, and a value longer than the limit cut with "..." (the scenario's messages escape and
+// cut at 80, the spec table's at 60 without escaping).
+TEST(QuoteForMessage, EscapesAndCuts) {
+  EXPECT_EQ(quote_for_message("abc", 80, true), "\"abc\"");
+  EXPECT_EQ(quote_for_message("a\"b\\c", 80, true), "\"a\\\"b\\\\c\"");
+  EXPECT_EQ(quote_for_message("a\"b", 80, false), "\"a\"b\"");
+  EXPECT_EQ(quote_for_message(std::string("a\tb\x7f", 4), 80, false), "\"a\\x09b\\x7f\"");
+  EXPECT_EQ(quote_for_message("abcdef", 4, true), "\"abcd...\"");
+  EXPECT_EQ(quote_for_message("abcd", 4, true), "\"abcd\"");
+  EXPECT_EQ(quote_for_message("", 4, true), "\"\"");
+}
+
 }  // namespace
 }  // namespace crashfit

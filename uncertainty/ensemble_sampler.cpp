@@ -55,6 +55,16 @@ struct EnsembleSampler::Ensemble {
   std::vector<std::uint64_t> init_outside;
   std::vector<std::uint64_t> init_failed;
   std::vector<char> placed;
+
+  // This run's scratch and counters for `walkers` walkers, each placed already or not.
+  void start_run(std::size_t walkers, std::size_t dim, bool walkers_placed) {
+    proposal.assign(walkers * dim, 0.0);
+    warmup.assign(walkers, MoveCounts{});
+    sampling.assign(walkers, MoveCounts{});
+    init_outside.assign(walkers, 0);
+    init_failed.assign(walkers, 0);
+    placed.assign(walkers, walkers_placed ? 1 : 0);
+  }
 };
 
 struct EnsembleSampler::Arena {
@@ -179,10 +189,7 @@ EnsembleSampler::EnsembleSampler(const Target& target, const SamplerConfig& cfg)
   }
   init_attempts_ = static_cast<std::uint64_t>(cfg.def.init_attempts);
   ball_truncation_sd_ = cfg.def.ball_truncation_sd;
-  threads_ = cfg.threads > 0 ? cfg.threads : static_cast<unsigned>(tbb::this_task_arena::max_concurrency());
-  meta_.threads = threads_;
-  arena_ = std::make_unique<Arena>(static_cast<int>(threads_));
-  for (unsigned i = 0; i < threads_; ++i) workspaces_.push_back(target.make_workspace ? target.make_workspace() : nullptr);
+  start_threads(target, cfg.threads);
 
   ensembles_.resize(count);
   for (std::uint64_t e = 0; e < count; ++e) {
@@ -190,12 +197,7 @@ EnsembleSampler::EnsembleSampler(const Target& target, const SamplerConfig& cfg)
     E.d.index = cfg.first_ensemble + e;
     E.d.state_theta.assign(cfg.walkers * dim_, 0.0);
     E.d.state_log_density.assign(cfg.walkers, 0.0);
-    E.proposal.assign(cfg.walkers * dim_, 0.0);
-    E.warmup.assign(cfg.walkers, MoveCounts{});
-    E.sampling.assign(cfg.walkers, MoveCounts{});
-    E.init_outside.assign(cfg.walkers, 0);
-    E.init_failed.assign(cfg.walkers, 0);
-    E.placed.assign(cfg.walkers, 0);
+    E.start_run(cfg.walkers, dim_, false);
   }
   place_walkers(cfg.init);
 }
@@ -213,25 +215,24 @@ EnsembleSampler::EnsembleSampler(const Target& target, const PosteriorPart& from
   meta_.runs.clear();
   meta_.status = SamplerStatus::Ok;
   meta_.merged_parts = 0;
-  threads_ = threads > 0 ? threads : static_cast<unsigned>(tbb::this_task_arena::max_concurrency());
-  meta_.threads = threads_;
-  arena_ = std::make_unique<Arena>(static_cast<int>(threads_));
-  for (unsigned i = 0; i < threads_; ++i) workspaces_.push_back(target.make_workspace ? target.make_workspace() : nullptr);
+  start_threads(target, threads);
   ensembles_.resize(from.runs.size());
   for (std::size_t e = 0; e < from.runs.size(); ++e) {
     Ensemble& E = ensembles_[e];
     E.d = from.runs[e];
-    E.proposal.assign(from.walkers * dim_, 0.0);
-    E.warmup.assign(from.walkers, MoveCounts{});
-    E.sampling.assign(from.walkers, MoveCounts{});
-    E.init_outside.assign(from.walkers, 0);
-    E.init_failed.assign(from.walkers, 0);
-    E.placed.assign(from.walkers, 1);
+    E.start_run(from.walkers, dim_, true);
   }
   ready_ = true;
 }
 
 EnsembleSampler::~EnsembleSampler() = default;
+
+void EnsembleSampler::start_threads(const Target& target, unsigned threads) {
+  threads_ = threads > 0 ? threads : static_cast<unsigned>(tbb::this_task_arena::max_concurrency());
+  meta_.threads = threads_;
+  arena_ = std::make_unique<Arena>(static_cast<int>(threads_));
+  for (unsigned i = 0; i < threads_; ++i) workspaces_.push_back(target.make_workspace ? target.make_workspace() : nullptr);
+}
 
 template <class F>
 void EnsembleSampler::for_each_walker(std::size_t per_ensemble, F&& f) {

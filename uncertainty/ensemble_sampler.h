@@ -137,6 +137,7 @@ class EnsembleSampler {
  private:
   struct Ensemble;
   struct Arena;  // the oneTBB arena of `threads_` slots (kept out of this header)
+  void start_threads(const Target& target, unsigned threads);  // threads_, the arena, a workspace per slot
   void place_walkers(const Init& init);
   void move_half(Ensemble& e, std::size_t walker, std::size_t half, bool sampling, void* workspace);
   template <class F>

@@ -84,21 +84,27 @@ struct Reader {
 constexpr const char* kPartialKind = "crashfit mc partial result";
 constexpr int kPartialFormat = 1;
 
+// The choice the word at `key` names, one of `all` (scenario/names.h); any other word fails with
+// message(word).
+template <class E, std::size_t N, class Message>
+E choice(const Reader& rd, const json& j, const char* key, const std::string& path, const std::array<E, N>& all,
+         Message message) {
+  const std::string word = rd.str(j, key, path);
+  const auto e = scenario::parse_name(word, all);
+  if (!e) rd.fail(path + key, message(word));
+  return *e;
+}
+
 scenario::CorridorDef corridor_from(const Reader& rd, const json& j, const std::string& path) {
   scenario::CorridorDef c;
-  const std::string model = rd.str(j, "model", path);
-  if (const auto m = scenario::parse_name(model, scenario::kCorridorModels))
-    c.model = *m;
-  else
-    rd.fail(path + "model", "unknown corridor model \"" + model + "\"");
+  c.model = choice(rd, j, "model", path, scenario::kCorridorModels,
+                   [](const std::string& w) { return "unknown corridor model \"" + w + "\""; });
   c.threshold_mps = rd.number(j, "threshold_mps", path);
   c.offset_mps = rd.number(j, "offset_mps", path);
   c.lower_fraction = rd.number(j, "lower_fraction", path);
   c.upper_fraction = rd.number(j, "upper_fraction", path);
-  const std::string comp = rd.str(j, "components", path);
-  const auto components = scenario::parse_name(comp, scenario::kCorridorComponents);
-  if (!components) rd.fail(path + "components", "expected \"both\" or \"longitudinal\"");
-  c.components = *components;
+  c.components = choice(rd, j, "components", path, scenario::kCorridorComponents,
+                        [](const std::string&) { return std::string("expected \"both\" or \"longitudinal\""); });
   return c;
 }
 
@@ -121,11 +127,8 @@ scenario::UncertainInput input_from(const Reader& rd, const json& j, const std::
   u.edr = rd.str(j, "edr", path);
   u.components = static_cast<int>(rd.u64(j, "components", path));
   if (u.components != 1 && u.components != 2) rd.fail(path + "components", "expected 1 or 2");
-  const std::string dist = rd.str(j, "distribution", path);
-  if (const auto k = scenario::parse_name(dist, scenario::kDistributionKinds))
-    u.distribution = *k;
-  else
-    rd.fail(path + "distribution", "unknown distribution \"" + dist + "\"");
+  u.distribution = choice(rd, j, "distribution", path, scenario::kDistributionKinds,
+                          [](const std::string& w) { return "unknown distribution \"" + w + "\""; });
   u.relative = rd.boolean(j, "relative", path);
   const std::string sfx = offset_suffix(u);
   auto arr = [&](const std::string& key, std::array<double, 2>& out) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "units/input_error.h"
 #include "units/suggest.h"
 
 namespace crashfit::scenario::detail {
@@ -29,26 +30,7 @@ std::string percent_text(double fraction) {
 
 // A user's string, quoted for a message. Control characters are escaped and very long values are
 // cut, because a garbage file must still give a readable one-line message.
-std::string quote(std::string_view s) {
-  constexpr std::size_t kMax = 80;
-  std::string out = "\"";
-  for (std::size_t i = 0; i < s.size() && i < kMax; ++i) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-    } else if (c < 0x20 || c == 0x7f) {
-      std::array<char, 8> buf{};
-      std::snprintf(buf.data(), buf.size(), "\\x%02x", c);
-      out += buf.data();
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  if (s.size() > kMax) out += "...";
-  out += '"';
-  return out;
-}
+std::string quote(std::string_view s) { return quote_for_message(s, 80, true); }
 
 std::string join_quoted(const std::vector<std::string>& items) {
   std::string out;

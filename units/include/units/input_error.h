@@ -2,8 +2,10 @@
 // The always-on error for bad user input (the first of the three error tiers in DEVELOPERS.md).
 // Every message names where the bad value came from (file, line, key), the value and what was
 // expected, so that a reconstructionist can fix the file without reading the source.
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace crashfit {
 
@@ -28,6 +30,11 @@ class InputError : public std::runtime_error {
   InputLocation where_;
   std::string message_;
 };
+
+// A user's value quoted for a message: control characters escaped (\xNN), and the quote and the
+// backslash too when escape_quotes is set; cut to max_chars with "..." after, because a garbage
+// file must still give a readable one-line message.
+std::string quote_for_message(std::string_view s, std::size_t max_chars, bool escape_quotes);
 
 // A computation that could not be carried out on valid input (singular matrix, solver failure).
 // The CLI maps it to exit code 1; library code that can fail numerically returns a status instead
