@@ -6,3 +6,4 @@ add_library(crashfit_inference event_posterior.cpp edr_evidence.cpp event_sbc.cp
 target_include_directories(crashfit_inference PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crashfit_inference PUBLIC crashfit_optimizer crashfit_uncertainty)
 target_link_libraries(crashfit_inference PRIVATE TBB::tbb)
+set_target_properties(crashfit_inference PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)

@@ -35,3 +35,10 @@ target_sources(crashfit_report PRIVATE posterior_plots.cpp)  # the posterior's c
 if(CRASHFIT_SANITIZE)
   target_compile_options(crashfit_report PRIVATE -O0)
 endif()
+# One translation unit for the library: its sources share nlohmann/json, Eigen and the report's own
+# headers, which each source parsed again (the report was the largest library of the build).
+set_target_properties(crashfit_report PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+# Sources whose file-local helpers share a name with another's (num: the SVG numbers at each
+# picture's own precision; percent) compile on their own.
+set_source_files_properties(map_report.cpp mc_histogram.cpp posterior_plots.cpp pulse_report.cpp cuts_report.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

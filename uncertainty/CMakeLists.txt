@@ -11,3 +11,5 @@ target_link_libraries(crashfit_uncertainty PUBLIC crashfit_sim crashfit_edr cras
 # The shard file's interface (mc_shard.h) is JSON.
 target_link_libraries(crashfit_uncertainty PUBLIC nlohmann_json::nlohmann_json)
 target_link_libraries(crashfit_uncertainty PRIVATE TBB::tbb)
+set_target_properties(crashfit_uncertainty PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+set_source_files_properties(mc_shard.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
