@@ -1,5 +1,4 @@
-# One test executable per test file. A file named <module>_<name>_test.cpp links crashfit_<module>
-# (and through it the layers below), so a test builds only what it tests.
+# The test programs: one per module, from its test files (below).
 find_package(GTest REQUIRED CONFIG)
 # Property tests (<module>_<name>_property_test.cpp) also link rapidcheck (librapidcheck-dev).
 find_package(rapidcheck REQUIRED CONFIG)
@@ -43,10 +42,32 @@ target_precompile_headers(crashfit_test_pch PRIVATE
   <gtest/gtest.h> <Eigen/Core> <algorithm> <array> <cmath> <cstdio> <cstdlib> <limits> <numbers> <optional>
   <random> <sstream> <string> <vector>)
 
-include(${PROJECT_SOURCE_DIR}/cmake/module_program.cmake)
+# Shared test support that replaces the global operator new to count allocations
+# (support/allocation_counter.h): an object library, so that the replacement is always linked.
+add_library(crashfit_test_allocation_counter OBJECT support/allocation_counter.cpp)
+target_include_directories(crashfit_test_allocation_counter PRIVATE ${PROJECT_SOURCE_DIR})
+
+# One test program per module, crashfit_<module>_tests, from the module's test files
+# <module>_<name>_test.cpp (one per source file). It links crashfit_<module> and through it the
+# layers below, so a module's tests build only what they test. The files of a program compile as
+# one unity translation unit: the suite is built twice (tools/test.sh), and one file per program
+# instead of 95 parses GoogleTest's, Eigen's and nlohmann::json's templates and emits their code
+# once per module instead of once per file, and links 13 programs instead of 95.
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+set(test_modules "")
 foreach(src IN LISTS test_sources)
-  crashfit_module_program(${src} GTest::gtest_main name module)
+  get_filename_component(file_name ${src} NAME_WE)
+  string(REGEX MATCH "^[a-z0-9]+" module ${file_name})
+  list(APPEND test_modules ${module})
+  list(APPEND test_sources_${module} ${src})
+endforeach()
+list(REMOVE_DUPLICATES test_modules)
+foreach(module IN LISTS test_modules)
+  set(name crashfit_${module}_tests)
+  add_executable(${name} ${test_sources_${module}})
+  target_link_libraries(${name} PRIVATE crashfit_${module} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   # A test is part of its module: it may test the module's internal sources (<module>/src/).
   if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/${module}/src)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/${module}/src)
@@ -54,13 +75,19 @@ foreach(src IN LISTS test_sources)
   if(module STREQUAL "sim")
     target_link_libraries(${name} PRIVATE SUNDIALS::cvode)  # sim/src's internal headers include CVODE's
   endif()
-  file(STRINGS ${src} uses_mirror REGEX "#include \"tests/support/mirror.h\"")
-  if(uses_mirror)
-    target_link_libraries(${name} PRIVATE crashfit_test_mirror)
-  endif()
-  if(name MATCHES "_property_test$")
-    target_link_libraries(${name} PRIVATE rapidcheck_gtest)
-  endif()
+  foreach(src IN LISTS test_sources_${module})
+    file(STRINGS ${src} uses_mirror REGEX "#include \"tests/support/mirror.h\"")
+    if(uses_mirror)
+      target_link_libraries(${name} PRIVATE crashfit_test_mirror)
+    endif()
+    file(STRINGS ${src} counts_allocations REGEX "#include \"tests/support/allocation_counter.h\"")
+    if(counts_allocations)
+      target_link_libraries(${name} PRIVATE crashfit_test_allocation_counter)
+    endif()
+    if(src MATCHES "_property_test\\.cpp$")
+      target_link_libraries(${name} PRIVATE rapidcheck_gtest)
+    endif()
+  endforeach()
   target_compile_definitions(${name} PRIVATE ${crashfit_test_definitions})
   target_compile_options(${name} PRIVATE ${crashfit_test_opt})
   target_precompile_headers(${name} REUSE_FROM crashfit_test_pch)

@@ -11,12 +11,14 @@
 
 #include "app/cli.h"
 #include "tests/support/cli.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::app {
-namespace {
+namespace app_cli_test {
 
 using namespace test_support;
-constexpr double kMph = 0.44704, kFt = 0.3048;
+using crashfit::test::kMph;
+using crashfit::test::kFt;
 
 // The acceptance run: the EDR A-D table matching Appendix 2 and Tables 5 and 7.
 TEST(Cli, CorrectPrintsTheEdrTable) {
@@ -294,5 +296,5 @@ TEST(Cli, SimulateWithoutARoadIsBadInput) {
   std::filesystem::remove(path);
 }
 
-}  // namespace
+}  // namespace app_cli_test
 }  // namespace crashfit::app

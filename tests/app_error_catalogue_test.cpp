@@ -17,7 +17,7 @@
 #include "app/version.h"
 
 namespace crashfit::app {
-namespace {
+namespace app_error_catalogue_test {
 
 // Replaces the first occurrence of `from` by `to`; or, with copies > 0, inserts `copies` copies of
 // `to` (with {i} replaced by the copy's index) before the first occurrence of `from`.
@@ -275,5 +275,5 @@ TEST(ErrorCatalogue, EveryMessageIsProduced) {
   std::filesystem::remove_all(dir);
 }
 
-}  // namespace
+}  // namespace app_error_catalogue_test
 }  // namespace crashfit::app

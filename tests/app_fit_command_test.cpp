@@ -11,7 +11,7 @@
 #include "tests/support/cli.h"
 
 namespace crashfit::app {
-namespace {
+namespace app_fit_command_test {
 
 using namespace test_support;
 
@@ -184,5 +184,5 @@ TEST(Cli, FitWithoutAFitSectionIsBadInput) {
   std::filesystem::remove(path);
 }
 
-}  // namespace
+}  // namespace app_fit_command_test
 }  // namespace crashfit::app

@@ -9,12 +9,13 @@
 
 #include "app/cli.h"
 #include "tests/support/cli.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::app {
-namespace {
+namespace app_mc_command_test {
 
 using namespace test_support;
-constexpr double kMph = 0.44704;
+using crashfit::test::kMph;
 
 // crashfit cuts: the bounds and the acceptance in SI JSON, the same for 1 and 2 threads, and a
 // negative --samples or a missing [[evidence.rest]] is bad input (exit 2).
@@ -94,5 +95,5 @@ TEST(Cli, McWeightLikelihoodReportsThePosterior) {
   EXPECT_EQ(run({"mc", kIptm, "--weight", "bayes"}).code, 2);
 }
 
-}  // namespace
+}  // namespace app_mc_command_test
 }  // namespace crashfit::app

@@ -11,13 +11,13 @@
 #include "tests/support/iptm.h"
 
 namespace crashfit {
-namespace {
+namespace app_posterior_command_test {
 
 using test_support::CliRun;
 using test_support::read;
 using test_support::run;
 
-const std::string& kIptm = test::kIptmScenario;
+using crashfit::test::kIptm;
 
 // A copy of the bundled scenario with `extra` appended (more [[fit...]] entries) and one text
 // replaced, in a temporary file.
@@ -125,5 +125,5 @@ TEST(PosteriorCommand, BadInputIsExitTwoAndNamesTheKey) {
   for (const auto& p : {no_source, mode, unknown_edr}) std::filesystem::remove(p);
 }
 
-}  // namespace
+}  // namespace app_posterior_command_test
 }  // namespace crashfit

@@ -12,12 +12,13 @@
 #include "app/cli.h"
 #include "edr/pulse.h"
 #include "tests/support/cli.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::app {
-namespace {
+namespace app_pulse_command_test {
 
 using namespace test_support;
-constexpr double kFt = 0.3048;
+using crashfit::test::kFt;
 
 // The impulse model's Δv of the Chevy's CG, in its frame at impact (`crashfit impact --json`).
 Eigen::Vector2d impact_dv_chevy() {
@@ -163,5 +164,5 @@ TEST(Cli, PulseSweepChartsTheApproximationError) {
   std::filesystem::remove_all(dir);
 }
 
-}  // namespace
+}  // namespace app_pulse_command_test
 }  // namespace crashfit::app

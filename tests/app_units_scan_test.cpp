@@ -11,10 +11,12 @@
 #include <regex>
 #include <sstream>
 
-namespace crashfit::app {
-namespace {
+#include "tests/support/bundled.h"
 
-const std::string kIptm = std::string(CRASHFIT_SOURCE_DIR) + "/scenarios/iptm-2018-test3.toml";
+namespace crashfit::app {
+namespace app_units_scan_test {
+
+using crashfit::test::kIptm;
 
 // A northbound sedan into the left side of a westbound SUV, written as a new user would from
 // docs/scenario-format.md: earth X north, Y east; an airbag module's Δv; rests from a scene diagram.
@@ -329,5 +331,5 @@ TEST(UnitsScan, MessagesOfBadInputPrintNoSiUnit) {
   }
 }
 
-}  // namespace
+}  // namespace app_units_scan_test
 }  // namespace crashfit::app

@@ -9,11 +9,13 @@
 
 #include "app/cli.h"
 #include "tests/support/cli.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::app {
-namespace {
+namespace app_vehicles_command_test {
 
-constexpr double kG = 9.80665, kLbf = 4.4482216152605;
+using crashfit::test::kG;
+using crashfit::test::kLbf;
 using namespace test_support;
 
 // One directory per test: ctest runs the tests of this file in parallel processes.
@@ -179,5 +181,5 @@ TEST(Vehicles, FileKeysOverrideTheEntry) {
   std::filesystem::remove_all(temp_dir());
 }
 
-}  // namespace
+}  // namespace app_vehicles_command_test
 }  // namespace crashfit::app

@@ -9,7 +9,7 @@
 #include <vector>
 
 namespace crashfit::edr {
-namespace {
+namespace edr_cfc_filter_test {
 
 double db(double gain) { return 20.0 * std::log10(gain); }
 
@@ -100,5 +100,5 @@ TEST(CfcFilter, SymmetricPulseStaysSymmetricWithItsArea) {
   EXPECT_LT(asym, 1e-12);                       // 1.7e-14
 }
 
-}  // namespace
+}  // namespace edr_cfc_filter_test
 }  // namespace crashfit::edr

@@ -12,7 +12,7 @@
 
 #include "tests/support/correction_cases.h"
 
-namespace {
+namespace edr_correction_appendix1_test {
 
 using namespace crashfit::edr;
 using namespace crashfit::edr::correction_cases;
@@ -134,4 +134,4 @@ TEST(EdrCorrectionClosingSpeed, AlongADirection) {
   EXPECT_FALSE(closing_speed_along(10.0, Vec2(0, 0), Vec2(0, 1)).has_value());
 }
 
-}  // namespace
+}  // namespace edr_correction_appendix1_test

@@ -11,7 +11,7 @@
 
 #include "tests/support/correction_cases.h"
 
-namespace {
+namespace edr_correction_status_test {
 
 using namespace crashfit::edr;
 using namespace crashfit::edr::correction_cases;
@@ -189,4 +189,4 @@ TEST(EdrCorrectionStatus, InvalidInputIsAStatusNotANaN) {
   }
 }
 
-}  // namespace
+}  // namespace edr_correction_status_test

@@ -24,7 +24,7 @@
 #include "tests/support/correction_cases.h"
 #include "tests/support/defaults.h"
 
-namespace {
+namespace edr_correction_test {
 
 using namespace crashfit::edr;
 using namespace crashfit::edr::correction_cases;
@@ -342,4 +342,4 @@ TEST(EdrCorrectionIdentities, NoHeapAllocationInCorrect) {
 }
 
 
-}  // namespace
+}  // namespace edr_correction_test

@@ -11,12 +11,16 @@
 
 #include "scenario/scenario.h"
 #include "tests/support/defaults.h"
+#include "tests/support/conversions.h"
+#include "tests/support/bundled.h"
 
 namespace crashfit::edr {
-namespace {
+namespace edr_position_map_test {
 
-constexpr double kMph = 0.44704, kKph = 1.0 / 3.6, kIn = 0.0254;
-const std::string kIptm = std::string(CRASHFIT_SOURCE_DIR) + "/scenarios/iptm-2018-test3.toml";
+using crashfit::test::kMph;
+using crashfit::test::kKph;
+using crashfit::test::kIn;
+using crashfit::test::kIptm;
 
 const MapFigure& figure(const std::vector<MapFigure>& f, const std::string& id) {
   for (const auto& x : f)
@@ -248,5 +252,5 @@ TEST(PositionMap, TruthErrors) {
   EXPECT_THROW(map_truth(s, ""), InputError);
 }
 
-}  // namespace
+}  // namespace edr_position_map_test
 }  // namespace crashfit::edr

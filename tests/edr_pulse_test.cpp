@@ -9,12 +9,13 @@
 #include <numbers>
 
 #include "tests/support/defaults.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::edr {
-namespace {
+namespace edr_pulse_test {
 
 using V = Vec2;
-constexpr double kPi = std::numbers::pi;
+using crashfit::test::kPi;
 
 V rot(double psi, const V& v) { return V(std::cos(psi) * v.x() - std::sin(psi) * v.y(), std::sin(psi) * v.x() + std::cos(psi) * v.y()); }
 
@@ -161,5 +162,5 @@ TEST(Pulse, FilterRefusesUnevenOrCoarseSampling) {
   EXPECT_THROW(analyse_pulse(q, V::Zero(), 0.0, pulse_defaults()), InputError);
 }
 
-}  // namespace
+}  // namespace edr_pulse_test
 }  // namespace crashfit::edr

@@ -8,11 +8,15 @@
 #include <cmath>
 #include <numbers>
 
-namespace crashfit::edr {
-namespace {
+#include "tests/support/conversions.h"
+#include "tests/support/bundled.h"
 
-constexpr double kMph = 0.44704, kFt = 0.3048;
-const std::string kIptm = std::string(CRASHFIT_SOURCE_DIR) + "/scenarios/iptm-2018-test3.toml";
+namespace crashfit::edr {
+namespace edr_scenario_correction_test {
+
+using crashfit::test::kMph;
+using crashfit::test::kFt;
+using crashfit::test::kIptm;
 
 const EdrCorrection& by_id(const ScenarioCorrection& c, const std::string& id) {
   for (const auto& e : c.edrs)
@@ -217,5 +221,5 @@ TEST(ScenarioCorrection, ClosingSpeedRoutesAgree) {
   }
 }
 
-}  // namespace
+}  // namespace edr_scenario_correction_test
 }  // namespace crashfit::edr

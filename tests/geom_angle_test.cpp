@@ -7,11 +7,13 @@
 #include <limits>
 #include <numbers>
 
-namespace crashfit::geom {
-namespace {
+#include "tests/support/conversions.h"
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
+namespace crashfit::geom {
+namespace geom_angle_test {
+
+using crashfit::test::kPi;
+using crashfit::test::kDeg;
 
 TEST(WrapAngle, IntoOneTurnHalfOpenAtMinusPi) {
   EXPECT_EQ(wrap_angle(0.0), 0.0);
@@ -57,5 +59,5 @@ TEST(PdofClock, HoursFromTheImpulseDirection) {
   }
 }
 
-}  // namespace
+}  // namespace geom_angle_test
 }  // namespace crashfit::geom

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <numbers>
 
-namespace crashfit::geom {
-namespace {
+#include "tests/support/conversions.h"
 
-constexpr double kPi = std::numbers::pi;
+namespace crashfit::geom {
+namespace geom_frames_test {
+
+using crashfit::test::kPi;
 
 TEST(Frames, RotationSense) {
   // A vehicle heading +90° (along +Y) has its x axis along +Y and its y axis (right) along −X.
@@ -53,5 +55,5 @@ TEST(Frames, CrossProducts) {
   EXPECT_EQ(omega_cross(omega, r).dot(r), 0.0);
 }
 
-}  // namespace
+}  // namespace geom_frames_test
 }  // namespace crashfit::geom

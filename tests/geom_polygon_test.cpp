@@ -8,7 +8,7 @@
 #include <vector>
 
 namespace crashfit::geom {
-namespace {
+namespace geom_polygon_test {
 
 // The unit square, turning from +x towards +y (the Outline winding of vehicle/outline.h).
 const std::vector<Vec2> kSquare = {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)};
@@ -57,5 +57,5 @@ TEST(SignedDistance, NegativeInsidePositiveOutsideForANonConvexPolygon) {
   EXPECT_EQ(signed_distance(kSquare, Vec2(4.0, 5.0)), distance_to_polygon(kSquare, Vec2(4.0, 5.0)));
 }
 
-}  // namespace
+}  // namespace geom_polygon_test
 }  // namespace crashfit::geom

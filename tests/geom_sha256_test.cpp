@@ -7,7 +7,7 @@
 #include <string>
 
 namespace crashfit::geom {
-namespace {
+namespace geom_sha256_test {
 
 TEST(Sha256, Fips180_2_B1_OneBlock) {
   EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
@@ -51,5 +51,5 @@ TEST(Sha256, BytesAboveSevenBitsAndNul) {
   EXPECT_EQ(sha256_hex(all), "40aff2e9d2d8922e47afd4648e6967497158785fbd1da870e7110266bf944880");
 }
 
-}  // namespace
+}  // namespace geom_sha256_test
 }  // namespace crashfit::geom

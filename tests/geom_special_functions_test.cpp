@@ -8,7 +8,7 @@
 #include <cmath>
 
 namespace crashfit::geom {
-namespace {
+namespace geom_special_functions_test {
 
 // Relative error, for values that span many decades.
 double rel(double got, double want) { return std::abs(got - want) / std::abs(want); }
@@ -99,5 +99,5 @@ TEST(SpecialFunctions, ChiSquareQuantiles) {
   EXPECT_NEAR(chi_square_quantile(2, 0.05), -2.0 * std::log(0.05), 1e-9);
 }
 
-}  // namespace
+}  // namespace geom_special_functions_test
 }  // namespace crashfit::geom

@@ -12,14 +12,15 @@
 #include "tests/support/iptm.h"
 #include "vehicle/crush_profile.h"
 #include "vehicle/inertia.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::inference {
-namespace {
+namespace inference_event_posterior_test {
 
 using scenario::FitParameterKind;
 using scenario::FitTargetKind;
 
-constexpr double kMph = 0.44704;
+using crashfit::test::kMph;
 
 scenario::FitParameterDef speed_parameter(double lower, double upper) {
   scenario::FitParameterDef d;
@@ -185,11 +186,11 @@ TEST(EventPosterior, PriorsHaveTheirLogDensity) {
   EXPECT_EQ(log_posterior(p, &outside).log_density, -std::numeric_limits<double>::infinity());
 }
 
-}  // namespace
+}  // namespace inference_event_posterior_test
 }  // namespace crashfit::inference
 
 namespace crashfit::inference {
-namespace {
+namespace inference_event_posterior_test {
 
 // An estimated yaw inertia as a free parameter takes the estimate's measured accuracy as its
 // prior (normal, sd 7.86 % of the estimate: vehicle/inertia.h). With evidence that does not
@@ -219,13 +220,13 @@ TEST(EventPosterior, AnEstimatedYawInertiaHasTheMeasuredSpreadAsItsPrior) {
   EXPECT_EQ(r.parameters[1].prior, "normal");
 }
 
-}  // namespace
+}  // namespace inference_event_posterior_test
 }  // namespace crashfit::inference
 
 #include "tests/support/defaults.h"
 
 namespace crashfit::inference {
-namespace {
+namespace inference_event_posterior_test {
 
 // Every default of PosteriorDef is its in-class value and what posterior_defaults() returns, as
 // event_posterior.h documents them.
@@ -245,5 +246,5 @@ TEST(EventPosterior, DefaultsAreTheInClassValues) {
   expect_default(in_class.mode_jump_fraction, fn.mode_jump_fraction, 0.1, "mode_jump_fraction");
 }
 
-}  // namespace
+}  // namespace inference_event_posterior_test
 }  // namespace crashfit::inference

@@ -13,14 +13,18 @@
 #include <cstdlib>
 
 #include "tests/support/iptm.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::inference {
-namespace {
+namespace inference_event_sbc_test {
 
 using scenario::FitParameterKind;
 using scenario::FitTargetKind;
 
-constexpr double kFt = 0.3048, kIn = 0.0254, kDeg = 3.14159265358979323846 / 180.0, kMph = 0.44704;
+using crashfit::test::kFt;
+using crashfit::test::kIn;
+using crashfit::test::kDeg;
+using crashfit::test::kMph;
 
 optimizer::FitProblem tbone() {
   scenario::FitDef f;
@@ -128,5 +132,5 @@ TEST(EventSbc, SyntheticEvidenceAtTheTruthHasTheLikelihoodsSpread) {
   EXPECT_NEAR(sum_sq / static_cast<double>(n), 1.0, 3.0 * std::sqrt(2.0 / static_cast<double>(n)));
 }
 
-}  // namespace
+}  // namespace inference_event_sbc_test
 }  // namespace crashfit::inference

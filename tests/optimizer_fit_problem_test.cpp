@@ -10,16 +10,20 @@
 #include "tests/support/fit.h"
 #include "tests/support/iptm.h"
 #include "vehicle/crush_profile.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::optimizer {
-namespace {
+namespace optimizer_fit_problem_test {
 
 using scenario::FitParameterKind;
 using scenario::FitTargetKind;
 
-constexpr double kMph = 0.44704, kFt = 0.3048, kIn = 0.0254, kDeg = std::numbers::pi / 180.0;
+using crashfit::test::kMph;
+using crashfit::test::kFt;
+using crashfit::test::kIn;
+using crashfit::test::kDeg;
 // The bundled scenario as read (the impulse centroids not yet resolved from the crush profiles).
-scenario::Scenario iptm() { return scenario::load_scenario_file(test::kIptmScenario); }
+scenario::Scenario iptm() { return scenario::load_scenario_file(test::kIptm); }
 
 // A free parameter at line 7 of the file.
 scenario::FitParameterDef param(FitParameterKind kind, const std::string& vehicle, double initial, double lower, double upper,
@@ -245,5 +249,5 @@ TEST(FitProblem, BadInputIsAnInputErrorNamingTheEntry) {
   }
 }
 
-}  // namespace
+}  // namespace optimizer_fit_problem_test
 }  // namespace crashfit::optimizer

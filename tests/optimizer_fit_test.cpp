@@ -13,14 +13,18 @@
 #include "tests/support/fixed_object.h"
 #include "tests/support/iptm.h"
 #include "vehicle/crush_profile.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::optimizer {
-namespace {
+namespace optimizer_fit_test {
 
 using scenario::FitParameterKind;
 using scenario::FitTargetKind;
 
-constexpr double kMph = 0.44704, kFt = 0.3048, kIn = 0.0254, kDeg = std::numbers::pi / 180.0;
+using crashfit::test::kMph;
+using crashfit::test::kFt;
+using crashfit::test::kIn;
+using crashfit::test::kDeg;
 using test::fit_parameter;
 
 scenario::FitTargetDef full_rest(const std::string& vehicle) {
@@ -576,13 +580,13 @@ TEST(Fit, IptmLaboratoryAcceptance) {
   expect_targets_met(k, 3u, "IPTM, laboratory");
 }
 
-}  // namespace
+}  // namespace optimizer_fit_test
 }  // namespace crashfit::optimizer
 
 #include "tests/support/defaults.h"
 
 namespace crashfit::optimizer {
-namespace {
+namespace optimizer_fit_test {
 
 // Every default of FitOptions is its in-class value and what fit_options_defaults() returns, as
 // fit.h documents them.
@@ -609,5 +613,5 @@ TEST(Fit, OptionDefaultsAreTheInClassValues) {
   expect_default(in_class.inconsistent_probability, fn.inconsistent_probability, 1e-3, "inconsistent_probability");
 }
 
-}  // namespace
+}  // namespace optimizer_fit_test
 }  // namespace crashfit::optimizer

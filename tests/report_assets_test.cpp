@@ -9,7 +9,7 @@
 #include <string>
 
 namespace crashfit::report {
-namespace {
+namespace report_assets_test {
 
 std::string file_text(const std::string& name) {
   std::ifstream f(std::string(CRASHFIT_SOURCE_DIR) + "/report/assets/" + name, std::ios::binary);
@@ -33,5 +33,5 @@ TEST(Assets, NeitherEndsItsElement) {
   EXPECT_NE(std::string(report_js()).find("playback-data"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace report_assets_test
 }  // namespace crashfit::report

@@ -9,7 +9,7 @@
 #include <string>
 
 namespace crashfit::report {
-namespace {
+namespace report_format_test {
 
 TEST(Format, FixedRoundsAndDropsTheSignOfZero) {
   EXPECT_EQ(fixed(1.2345, 2), "1.23");
@@ -63,5 +63,5 @@ TEST(Format, JsonVecIsAnArrayOfTwo) {
   EXPECT_EQ(j.dump(), "[1.5,-2.0]");
 }
 
-}  // namespace
+}  // namespace report_format_test
 }  // namespace crashfit::report

@@ -10,7 +10,7 @@
 #include "tests/support/html_case.h"
 
 namespace crashfit::report::html {
-namespace {
+namespace report_html_parts_test {
 
 TEST(HtmlParts, TableEscapesAndMarksNumberColumns) {
   const Table t{{"name", "value"}, {{"a<b", "1.5"}}, {false, true}};
@@ -45,5 +45,5 @@ TEST(HtmlParts, WithoutAFitTheFilesMotionIsTheOnlyEvent) {
   EXPECT_EQ(events[0].event, &k->c.event);
 }
 
-}  // namespace
+}  // namespace report_html_parts_test
 }  // namespace crashfit::report::html

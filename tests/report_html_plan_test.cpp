@@ -20,7 +20,7 @@
 #include "vehicle/outline.h"
 
 namespace crashfit::report {
-namespace {
+namespace report_html_plan_test {
 
 using namespace crashfit::test;  // the page readers and the IPTM case (tests/support/html_case.h)
 
@@ -140,5 +140,5 @@ TEST_F(IptmReport, LabelsAreDrawnLast) {
   }
 }
 
-}  // namespace
+}  // namespace report_html_plan_test
 }  // namespace crashfit::report

@@ -19,7 +19,7 @@
 #include "vehicle/outline.h"
 
 namespace crashfit::report {
-namespace {
+namespace report_html_provenance_test {
 
 using namespace crashfit::test;  // the page readers and the IPTM case (tests/support/html_case.h)
 
@@ -35,5 +35,5 @@ TEST_F(IptmReport, ProvenanceIsTheFilesHashSeedVersionAndCommand) {
   EXPECT_NE(p.find("--out &#39;my out/&#39;</pre>"), std::string::npos);        // the command, escaped
 }
 
-}  // namespace
+}  // namespace report_html_provenance_test
 }  // namespace crashfit::report

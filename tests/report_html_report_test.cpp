@@ -20,7 +20,7 @@
 #include "vehicle/outline.h"
 
 namespace crashfit::report {
-namespace {
+namespace report_html_report_test {
 
 using namespace crashfit::test;  // the page readers and the IPTM case (tests/support/html_case.h)
 
@@ -65,5 +65,5 @@ TEST(HtmlReport, TextFromTheScenarioIsEscaped) {
   EXPECT_EQ(count(p, "<script"), 2);
 }
 
-}  // namespace
+}  // namespace report_html_report_test
 }  // namespace crashfit::report

@@ -19,7 +19,7 @@
 #include "vehicle/outline.h"
 
 namespace crashfit::report {
-namespace {
+namespace report_html_stages_test {
 
 using namespace crashfit::test;  // the page readers and the IPTM case (tests/support/html_case.h)
 
@@ -50,5 +50,5 @@ TEST_F(IptmReport, TablesShowTheStagesNumbersInDisplayUnits) {
   EXPECT_EQ(p.find("input type=\"radio\" name=\"event\""), std::string::npos);
 }
 
-}  // namespace
+}  // namespace report_html_stages_test
 }  // namespace crashfit::report

@@ -20,7 +20,7 @@
 #include "vehicle/outline.h"
 
 namespace crashfit::report {
-namespace {
+namespace report_html_studies_test {
 
 using namespace crashfit::test;  // the page readers and the IPTM case (tests/support/html_case.h)
 
@@ -212,5 +212,5 @@ TEST(HtmlReport, FailedFitIsShownAsFailed) {
   EXPECT_NE(p.find("</html>"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace report_html_studies_test
 }  // namespace crashfit::report

@@ -11,7 +11,7 @@
 #include "tests/support/html_case.h"
 
 namespace crashfit::report::html {
-namespace {
+namespace report_html_summary_test {
 
 TEST(HtmlSummary, VehiclesAndEvidenceWithoutAFit) {
   const auto k = test::run_case(scenario::load_scenario_file(test::kScenario));
@@ -30,5 +30,5 @@ TEST(HtmlSummary, VehiclesAndEvidenceWithoutAFit) {
   for (const auto& r : k->s.evidence.rests) EXPECT_NE(s.find(xml_escape(r.source)), std::string::npos) << r.source;
 }
 
-}  // namespace
+}  // namespace report_html_summary_test
 }  // namespace crashfit::report::html

@@ -6,7 +6,7 @@
 #include "tests/support/defaults.h"
 
 namespace crashfit::report {
-namespace {
+namespace report_map_report_test {
 
 TEST(MapReport, ViewDefaultsAreTheDocumentedOnes) {
   const MapViewDef in_class{}, from_function = map_view_defaults();
@@ -15,5 +15,5 @@ TEST(MapReport, ViewDefaultsAreTheDocumentedOnes) {
   test::expect_default(in_class.scale_factor, from_function.scale_factor, 2.0, "scale_factor");
 }
 
-}  // namespace
+}  // namespace report_map_report_test
 }  // namespace crashfit::report

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 namespace crashfit::report {
-namespace {
+namespace report_markup_test {
 
 TEST(XmlEscape, TheFiveMarkupCharacters) {
   EXPECT_EQ(xml_escape(R"(<a href="x">Tom's & Jerry's</a>)"),
@@ -18,11 +18,11 @@ TEST(XmlEscape, OtherTextIsUnchanged) {
   EXPECT_EQ(xml_escape("&amp;"), "&amp;amp;");  // already escaped text is escaped again, not guessed at
 }
 
-}  // namespace
+}  // namespace report_markup_test
 }  // namespace crashfit::report
 
 namespace crashfit::report {
-namespace {
+namespace report_markup_test {
 
 // Words folded at spaces into lines of at most N code points: every word kept in order, no line
 // longer than N unless it is one word, and "Δv" counts as 2 characters, not its 3 bytes.
@@ -33,5 +33,5 @@ TEST(Markup, WrapWordsFoldsAtSpacesCountingCodePoints) {
   EXPECT_TRUE(wrap_words("", 5).empty());
 }
 
-}  // namespace
+}  // namespace report_markup_test
 }  // namespace crashfit::report

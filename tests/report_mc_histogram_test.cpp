@@ -11,7 +11,7 @@
 #include "tests/support/mc_study.h"
 
 namespace crashfit::report {
-namespace {
+namespace report_mc_histogram_test {
 
 TEST(McHistogram, DefaultsAreTheDocumentedOnes) {
   const HistogramSvgDef in_class{}, from_function = histogram_svg_defaults();
@@ -36,5 +36,5 @@ TEST(McHistogram, Pictures) {
   EXPECT_EQ(dashed, 2u);
 }
 
-}  // namespace
+}  // namespace report_mc_histogram_test
 }  // namespace crashfit::report

@@ -10,11 +10,12 @@
 #include "tests/support/mc_study.h"
 #include "report/mc_report.h"
 #include "uncertainty/mc_shard.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::report {
-namespace {
+namespace report_mc_json_test {
 
-constexpr double kMph = 0.44704;
+using crashfit::test::kMph;
 
 // The run-environment keys, which differ between a direct run and a merge by nature.
 nlohmann::json without_environment(nlohmann::json j) {
@@ -80,5 +81,5 @@ TEST(McJson, JsonSchemaInSi) {
   EXPECT_EQ(j["edrs"][1]["corridor"], "paper");
 }
 
-}  // namespace
+}  // namespace report_mc_json_test
 }  // namespace crashfit::report

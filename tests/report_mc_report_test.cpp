@@ -9,7 +9,7 @@
 #include "tests/support/mc_study.h"
 
 namespace crashfit::report {
-namespace {
+namespace report_mc_report_test {
 
 TEST(McReport, Tables) {
   const uncertainty::McResult r = uncertainty::run_monte_carlo(test::iptm_scenario(), test::two_corridor_study(4000));
@@ -24,5 +24,5 @@ TEST(McReport, Tables) {
   EXPECT_NE(si.find("closing speed (km/h)"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace report_mc_report_test
 }  // namespace crashfit::report

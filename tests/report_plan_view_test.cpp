@@ -7,7 +7,7 @@
 #include "vehicle/crush_profile.h"
 
 namespace crashfit::report {
-namespace {
+namespace report_plan_view_test {
 
 int count(const std::string& text, const std::string& what) {
   int n = 0;
@@ -75,5 +75,5 @@ TEST(PlanView, PlaybackLayerOnlyWhenAskedForAndPdofOfBothVehicles) {
   EXPECT_STREQ(vehicle_colour(1), "#D55E00");
 }
 
-}  // namespace
+}  // namespace report_plan_view_test
 }  // namespace crashfit::report

@@ -22,7 +22,7 @@
 #include "uncertainty/ensemble_sampler.h"
 
 namespace crashfit::report {
-namespace {
+namespace report_posterior_plots_test {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -489,5 +489,5 @@ TEST(PosteriorPlots, SameInputSameText) {
             trace_plot_svg(p, {"a", "b"}, {1.0, 1.0}, {0.0, 0.0}, trace_plot_defaults()));
 }
 
-}  // namespace
+}  // namespace report_posterior_plots_test
 }  // namespace crashfit::report

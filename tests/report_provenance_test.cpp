@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 namespace crashfit::report {
-namespace {
+namespace report_provenance_test {
 
 TEST(Provenance, VersionAndScenario) {
   const nlohmann::json j = provenance_json("v1", "case", "case.toml");
@@ -17,5 +17,5 @@ TEST(Provenance, WithTheFilesHash) {
   EXPECT_EQ(j.dump(), R"({"crashfit_version":"v1","scenario":{"file":"case.toml","name":"case","sha256":"ab12"}})");
 }
 
-}  // namespace
+}  // namespace report_provenance_test
 }  // namespace crashfit::report

@@ -7,7 +7,7 @@
 #include <string>
 
 namespace crashfit::report {
-namespace {
+namespace report_svg_test {
 
 TEST(Svg, OpenWritesTheRootAndTheBackground) {
   EXPECT_EQ(svg_open("760.00", "440.00", "12"),
@@ -23,5 +23,5 @@ TEST(Svg, OpenWithAViewBox) {
             0u);
 }
 
-}  // namespace
+}  // namespace report_svg_test
 }  // namespace crashfit::report

@@ -8,7 +8,7 @@
 #include <string>
 
 namespace crashfit::report {
-namespace {
+namespace report_table_test {
 
 TEST(Table, AlignsColumnsByCodePoints) {
   const Table t{{"Δv", "value"}, {{"a", "1.5"}, {"long name", "12.25"}}, {false, true}};
@@ -28,5 +28,5 @@ TEST(Table, ShortRowsAndLeftColumnsHaveNoTrailingSpaces) {
             "yy  z\n");
 }
 
-}  // namespace
+}  // namespace report_table_test
 }  // namespace crashfit::report

@@ -9,7 +9,7 @@
 #include "tests/support/scenario_text.h"
 
 namespace crashfit::scenario {
-namespace {
+namespace scenario_cuts_test {
 
 using namespace fixture;
 
@@ -59,5 +59,5 @@ TEST(ScenarioErrors, Cuts) {
                {"unknown key", "did you mean \"samples\"?"});
 }
 
-}  // namespace
+}  // namespace scenario_cuts_test
 }  // namespace crashfit::scenario

@@ -8,7 +8,7 @@
 #include "tests/support/scenario_text.h"
 
 namespace crashfit::scenario {
-namespace {
+namespace scenario_evidence_test {
 
 using namespace fixture;
 
@@ -43,5 +43,5 @@ TEST(ScenarioErrors, EvidenceTables) {
                {"wrong dimension", "angular rate", "angle"});
 }
 
-}  // namespace
+}  // namespace scenario_evidence_test
 }  // namespace crashfit::scenario

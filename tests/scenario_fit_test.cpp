@@ -10,7 +10,7 @@
 #include "tests/support/scenario_text.h"
 
 namespace crashfit::scenario {
-namespace {
+namespace scenario_fit_test {
 
 using namespace fixture;
 
@@ -122,5 +122,5 @@ TEST(ScenarioErrors, Fit) {
                line_starting(text, "[fit.variants.lab]"), "fit.variants.lab", {"the variant adds nothing"});
 }
 
-}  // namespace
+}  // namespace scenario_fit_test
 }  // namespace crashfit::scenario

@@ -10,7 +10,7 @@
 #include "tests/support/scenario_text.h"
 
 namespace crashfit::scenario {
-namespace {
+namespace scenario_impact_test {
 
 using namespace fixture;
 using test::mirrored;
@@ -180,5 +180,5 @@ TEST(ScenarioErrors, SameVehicleTwiceInImpact) {
                {"the same as vehicle_1", "two different vehicles"});
 }
 
-}  // namespace
+}  // namespace scenario_impact_test
 }  // namespace crashfit::scenario

@@ -11,7 +11,7 @@
 #include "messages.h"
 
 namespace crashfit::scenario::detail {
-namespace {
+namespace scenario_messages_test {
 
 using units::Dimension;
 
@@ -55,5 +55,5 @@ TEST(Messages, ExpectedFormsNameUnitAndExample) {
                                                  units::accepted_units(Dimension::Angle) + ")");
 }
 
-}  // namespace
+}  // namespace scenario_messages_test
 }  // namespace crashfit::scenario::detail

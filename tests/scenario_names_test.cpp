@@ -12,7 +12,7 @@
 #include "scenario/names.h"
 
 namespace crashfit::scenario {
-namespace {
+namespace scenario_names_test {
 
 template <class E, std::size_t N>
 void expect_table(const std::array<E, N>& all, const char* what) {
@@ -81,5 +81,5 @@ TEST(Names, SpellingsOfTheFormat) {
   EXPECT_EQ(side_name(Side::Front), "front");
 }
 
-}  // namespace
+}  // namespace scenario_names_test
 }  // namespace crashfit::scenario

@@ -9,7 +9,7 @@
 #include "tests/support/scenario_text.h"
 
 namespace crashfit::scenario {
-namespace {
+namespace scenario_road_test {
 
 using namespace fixture;
 using test::mirrored;
@@ -39,5 +39,5 @@ TEST(ScenarioErrors, Road) {
                "road.zones[0].polygon", {"at least 3"});
 }
 
-}  // namespace
+}  // namespace scenario_road_test
 }  // namespace crashfit::scenario

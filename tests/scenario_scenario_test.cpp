@@ -17,7 +17,7 @@
 #include "tests/support/scenario_text.h"
 
 namespace crashfit::scenario {
-namespace {
+namespace scenario_scenario_test {
 
 using namespace fixture;
 using test::mirrored;
@@ -502,5 +502,5 @@ TEST(ScenarioRobustness, MutatedBundledFileLoadsOrThrowsInputError) {
   std::cout << "[ mutations ] loaded " << loaded << ", rejected " << rejected << "\n";
 }
 
-}  // namespace
+}  // namespace scenario_scenario_test
 }  // namespace crashfit::scenario

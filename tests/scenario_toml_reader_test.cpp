@@ -11,7 +11,7 @@
 #include "tests/support/scenario_text.h"
 
 namespace crashfit::scenario {
-namespace {
+namespace scenario_toml_reader_test {
 
 using namespace fixture;
 
@@ -162,5 +162,5 @@ TEST(ScenarioErrors, ArraysOfTheWrongLength) {
   expect_error(t4, line_starting(t4, "depths"), "evidence.crush[0].depths[2]", {"missing unit", "\"8 in\""});
 }
 
-}  // namespace
+}  // namespace scenario_toml_reader_test
 }  // namespace crashfit::scenario

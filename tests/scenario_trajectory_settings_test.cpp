@@ -8,7 +8,7 @@
 #include "tests/support/scenario_text.h"
 
 namespace crashfit::scenario {
-namespace {
+namespace scenario_trajectory_settings_test {
 
 using namespace fixture;
 
@@ -30,5 +30,5 @@ TEST(ScenarioErrors, Trajectory) {
                "trajectory.tire_model", {"\"linear\"", "\"brush\""});
 }
 
-}  // namespace
+}  // namespace scenario_trajectory_settings_test
 }  // namespace crashfit::scenario

@@ -11,16 +11,21 @@
 #include "scenario/scenario.h"
 #include "tests/support/mirror.h"
 #include "tests/support/scenario_text.h"
+#include "tests/support/conversions.h"
+#include "tests/support/bundled.h"
 
 namespace crashfit::scenario {
-namespace {
+namespace scenario_uncertainty_test {
 
 using namespace fixture;
 using test::mirrored;
 
-constexpr double kIn = 0.0254, kFt = 0.3048, kDeg = std::numbers::pi / 180.0, kKph = 1.0 / 3.6;
+using crashfit::test::kIn;
+using crashfit::test::kFt;
+using crashfit::test::kDeg;
+using crashfit::test::kKph;
 
-const std::string kIptm = std::string(CRASHFIT_SOURCE_DIR) + "/scenarios/iptm-2018-test3.toml";
+using crashfit::test::kIptm;
 
 // A small scenario with one EDR on each vehicle; `unc` is appended.
 std::string base(const std::string& unc) {
@@ -389,5 +394,5 @@ TEST(UncertaintyInputs, CorridorFile) {
   EXPECT_THROW((void)load_corridor_file(path), InputError);
 }
 
-}  // namespace
+}  // namespace scenario_uncertainty_test
 }  // namespace crashfit::scenario

@@ -8,11 +8,14 @@
 #include <fstream>
 
 #include "scenario/scenario.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::scenario {
-namespace {
+namespace scenario_vehicle_spec_test {
 
-constexpr double kG = 9.80665, kLbf = 4.4482216152605, kIn = 0.0254;
+using crashfit::test::kG;
+using crashfit::test::kLbf;
+using crashfit::test::kIn;
 
 std::string with_vehicle(const std::string& keys, const std::string& header_extra = "") {
   return "[scenario]\nname = \"spec\"\nunits = \"si\"\nseed = 1\n" + header_extra + "\n[[vehicles]]\nid = \"taurus\"\n" + keys;
@@ -145,5 +148,5 @@ TEST(VehicleSpec, UserTable) {
   std::filesystem::remove_all(dir);
 }
 
-}  // namespace
+}  // namespace scenario_vehicle_spec_test
 }  // namespace crashfit::scenario

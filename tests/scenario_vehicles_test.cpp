@@ -11,7 +11,7 @@
 #include "tests/support/scenario_text.h"
 
 namespace crashfit::scenario {
-namespace {
+namespace scenario_vehicles_test {
 
 using namespace fixture;
 using test::mirrored;
@@ -185,5 +185,5 @@ TEST(ScenarioErrors, EdrAxesAndMountingYaw) {
                {"missing required key \"mounting_yaw\"", "axes = \"module\"", "deg"});
 }
 
-}  // namespace
+}  // namespace scenario_vehicles_test
 }  // namespace crashfit::scenario

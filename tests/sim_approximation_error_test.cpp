@@ -9,7 +9,7 @@
 #include "tests/support/iptm_impact.h"
 
 namespace crashfit::sim {
-namespace {
+namespace sim_approximation_error_test {
 
 // eq. (55)'s error grows with the rotation during the pulse and vanishes with it; the continuous
 // correction stays exact.
@@ -46,5 +46,5 @@ TEST(ApproximationError, InstantaneousErrorGrowsWithTheRotation) {
   EXPECT_GT(s.points[4].error_instantaneous_mps / s.points[4].dv_cg_true_mps.norm(), 0.4);  // 0.463 (1.376 m/s)
 }
 
-}  // namespace
+}  // namespace sim_approximation_error_test
 }  // namespace crashfit::sim

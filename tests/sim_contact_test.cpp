@@ -15,14 +15,17 @@
 #include <numbers>
 #include <random>
 
+#include "tests/support/conversions.h"
+
 namespace crashfit::sim {
-namespace {
+namespace sim_contact_test {
 
 using vehicle::Outline;
 
-constexpr double kIn = 0.0254, kFt = 0.3048;
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
+using crashfit::test::kIn;
+using crashfit::test::kFt;
+using crashfit::test::kPi;
+using crashfit::test::kDeg;
 
 Vec2 rot(double psi, const Vec2& v) {
   const double c = std::cos(psi), s = std::sin(psi);
@@ -399,5 +402,5 @@ TEST(ContactGeometry, RandomLayoutsPushOutAlongTheNormal) {
   EXPECT_EQ(fallback, 0);                         // measured 0
 }
 
-}  // namespace
+}  // namespace sim_contact_test
 }  // namespace crashfit::sim

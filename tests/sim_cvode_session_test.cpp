@@ -7,7 +7,7 @@
 #include <string>
 
 namespace crashfit::sim {
-namespace {
+namespace sim_cvode_session_test {
 
 int zero_rhs(sunrealtype, N_Vector, N_Vector ydot, void*) {
   N_VConst(0.0, ydot);
@@ -38,5 +38,5 @@ TEST(CvodeSession, ErrorsAreCapturedNotPrinted) {
   // The session frees everything it holds (ASan checks the leaks).
 }
 
-}  // namespace
+}  // namespace sim_cvode_session_test
 }  // namespace crashfit::sim

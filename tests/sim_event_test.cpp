@@ -12,11 +12,13 @@
 #include "tests/support/defaults.h"
 #include "tests/support/fixed_object.h"
 #include "tests/support/iptm.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::sim {
-namespace {
+namespace sim_event_test {
 
-constexpr double kFt = 0.3048, kDeg = std::numbers::pi / 180.0;
+using crashfit::test::kFt;
+using crashfit::test::kDeg;
 scenario::Scenario iptm() { return test::iptm_scenario(); }
 
 void set_all(scenario::VehicleDef& v, scenario::WheelMode mode) {
@@ -230,5 +232,5 @@ TEST(Event, FixedObjectImpactAndItsSecondaryContact) {
   EXPECT_LT(r.vehicles[0].trajectory.rest_position_W_m.y(), 1.5);  // the CG stays on its side
 }
 
-}  // namespace
+}  // namespace sim_event_test
 }  // namespace crashfit::sim

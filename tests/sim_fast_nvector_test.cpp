@@ -11,7 +11,7 @@
 #include "sim/trajectory.h"
 
 namespace crashfit::sim {
-namespace {
+namespace sim_fast_nvector_test {
 
 constexpr int N = kTrajectoryStateSize;
 
@@ -104,5 +104,5 @@ TEST(FastNvector, FusedOperationsMatchNvectorSerialAlsoInPlace) {
   v.expect_same(4, "scale_add_multi");
 }
 
-}  // namespace
+}  // namespace sim_fast_nvector_test
 }  // namespace crashfit::sim

@@ -12,7 +12,7 @@
 #include "tests/support/iptm_impact.h"
 
 namespace crashfit::sim {
-namespace {
+namespace sim_finite_impact_test {
 
 using geom::cross;
 
@@ -150,5 +150,5 @@ TEST(FiniteImpact, SolverFailureIsAStatus) {
   EXPECT_LE(r.steps, 6);  // 5
 }
 
-}  // namespace
+}  // namespace sim_finite_impact_test
 }  // namespace crashfit::sim

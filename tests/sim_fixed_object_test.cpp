@@ -8,10 +8,12 @@
 #include <cmath>
 #include <numbers>
 
-namespace crashfit::sim {
-namespace {
+#include "tests/support/conversions.h"
 
-constexpr double kPi = std::numbers::pi;
+namespace crashfit::sim {
+namespace sim_fixed_object_test {
+
+using crashfit::test::kPi;
 
 // A 4 m × 2 m box, the CG at its middle, in the vehicle winding (front-left, front-right,
 // rear-right, rear-left: x forward, y right).
@@ -145,5 +147,5 @@ TEST(FixedObject, ContactPolygons) {
   EXPECT_NO_THROW(vehicle::polygon_outline(w, {}));
 }
 
-}  // namespace
+}  // namespace sim_fixed_object_test
 }  // namespace crashfit::sim

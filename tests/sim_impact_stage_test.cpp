@@ -17,11 +17,13 @@
 #include "tests/support/defaults.h"
 #include "tests/support/fixed_object.h"
 #include "tests/support/iptm.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::sim {
-namespace {
+namespace sim_impact_stage_test {
 
-constexpr double kMph = 0.44704, kDeg = std::numbers::pi / 180.0;
+using crashfit::test::kMph;
+using crashfit::test::kDeg;
 scenario::Scenario iptm() { return test::iptm_scenario(); }
 
 Mat2 rot(double psi) {
@@ -564,5 +566,5 @@ TEST(ObjectImpact, InputErrors) {
   }
 }
 
-}  // namespace
+}  // namespace sim_impact_stage_test
 }  // namespace crashfit::sim

@@ -15,7 +15,7 @@
 #include "tests/support/impulse_cases.h"
 
 namespace crashfit::sim {
-namespace {
+namespace sim_impulse_edr_test {
 
 using namespace impulse_cases;
 
@@ -148,5 +148,5 @@ TEST(Impulse, IptmRoundTripAtEdrA) {
   std::printf("  IPTM test 3, isotropic: %s (paper's EDR A read (5.09, -24.19) mph)\n", buf);
 }
 
-}  // namespace
+}  // namespace sim_impulse_edr_test
 }  // namespace crashfit::sim

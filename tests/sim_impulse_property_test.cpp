@@ -31,11 +31,12 @@
 #include "geom/frames.h"
 #include "tests/support/impulse_cases.h"
 #include "tests/support/property.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::sim {
-namespace {
+namespace sim_impulse_property_test {
 
-constexpr double kPi = std::numbers::pi;
+using crashfit::test::kPi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 using test_support::check_property;
@@ -312,5 +313,5 @@ TEST(ImpulseProperty, EdrRoundTripCloses) {
   expect_share(ok);  // measured 0.557
 }
 
-}  // namespace
+}  // namespace sim_impulse_property_test
 }  // namespace crashfit::sim

@@ -13,7 +13,7 @@
 #include "tests/support/impulse_cases.h"
 
 namespace crashfit::sim {
-namespace {
+namespace sim_impulse_refusal_test {
 
 using namespace impulse_cases;
 
@@ -188,5 +188,5 @@ TEST(Impulse, StatusNames) {
   EXPECT_STREQ(status_name(ImpactStatus::EnergyGain), "energy gain");
 }
 
-}  // namespace
+}  // namespace sim_impulse_refusal_test
 }  // namespace crashfit::sim

@@ -20,7 +20,7 @@
 #include "tests/support/impulse_cases.h"
 
 namespace crashfit::sim {
-namespace {
+namespace sim_impulse_test {
 
 using namespace impulse_cases;
 
@@ -430,5 +430,5 @@ TEST(Impulse, EnergySplitAndEes) {
   }
 }
 
-}  // namespace
+}  // namespace sim_impulse_test
 }  // namespace crashfit::sim

@@ -7,7 +7,7 @@
 #include <cmath>
 
 namespace crashfit::sim {
-namespace {
+namespace sim_pulse_shape_test {
 
 // ∫₀ᵀ s dt = 1 for both shapes (midpoint rule), and pulse_shape_fraction is that integral.
 TEST(PulseShape, IntegratesToOne) {
@@ -27,5 +27,5 @@ TEST(PulseShape, IntegratesToOne) {
   }
 }
 
-}  // namespace
+}  // namespace sim_pulse_shape_test
 }  // namespace crashfit::sim

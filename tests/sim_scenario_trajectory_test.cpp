@@ -7,7 +7,7 @@
 #include "units/input_error.h"
 
 namespace crashfit::sim {
-namespace {
+namespace sim_scenario_trajectory_test {
 
 using namespace test::trajectory_cars;
 using tire::WheelMode;
@@ -37,5 +37,5 @@ TEST(ScenarioTrajectory, ModelFromAScenarioVehicle) {
   EXPECT_THROW(trajectory_model(v, 1836.7 * kSlugFt2, all(WheelMode::Locked), road, def), InputError);
 }
 
-}  // namespace
+}  // namespace sim_scenario_trajectory_test
 }  // namespace crashfit::sim

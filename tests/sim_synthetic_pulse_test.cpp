@@ -10,7 +10,7 @@
 #include "tests/support/iptm_impact.h"
 
 namespace crashfit::sim {
-namespace {
+namespace sim_synthetic_pulse_test {
 
 // The round trip: finite impact -> the synthetic pulse of EDR A (trunk, far from the CG, module
 // along −y) -> the continuous-time correction (eqs. 49-50) -> the simulated Δv_CG.
@@ -50,5 +50,5 @@ TEST(SyntheticPulse, CsvRoundTrip) {
   }
 }
 
-}  // namespace
+}  // namespace sim_synthetic_pulse_test
 }  // namespace crashfit::sim

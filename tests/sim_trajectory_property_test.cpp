@@ -34,7 +34,7 @@
 #include "tests/support/trajectory_cars.h"
 
 namespace crashfit::sim {
-namespace {
+namespace sim_trajectory_property_test {
 
 using namespace test::trajectory_cars;
 using test_support::check_property;
@@ -179,5 +179,5 @@ TEST(TrajectoryProperty, MirrorImageRunsTheMirrorImagePath) {
   expect_share(compared);  // measured 0.840
 }
 
-}  // namespace
+}  // namespace sim_trajectory_property_test
 }  // namespace crashfit::sim

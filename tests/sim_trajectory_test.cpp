@@ -21,7 +21,7 @@
 #include "tests/support/trajectory_cars.h"
 
 namespace crashfit::sim {
-namespace {
+namespace sim_trajectory_test {
 
 using namespace test::trajectory_cars;
 
@@ -506,5 +506,5 @@ TEST(Trajectory, BdfAgreesWithAdams) {
   EXPECT_NEAR(a.rest_heading_rad, b.rest_heading_rad, 0.01 * kDeg);  // measured 6.2e-5 deg
 }
 
-}  // namespace
+}  // namespace sim_trajectory_test
 }  // namespace crashfit::sim

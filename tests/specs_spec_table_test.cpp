@@ -8,10 +8,12 @@
 #include <fstream>
 #include <set>
 
-namespace crashfit::specs {
-namespace {
+#include "tests/support/conversions.h"
 
-constexpr double kG = 9.80665;
+namespace crashfit::specs {
+namespace specs_spec_table_test {
+
+using crashfit::test::kG;
 
 std::string read(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
@@ -234,5 +236,5 @@ TEST(UserTable, MissingFileIsInputError) {
   }
 }
 
-}  // namespace
+}  // namespace specs_spec_table_test
 }  // namespace crashfit::specs

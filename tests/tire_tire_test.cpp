@@ -19,13 +19,14 @@
 #include <vector>
 
 #include "tests/support/allocation_counter.h"
+#include "tests/support/conversions.h"
 
 
 namespace crashfit::tire {
-namespace {
+namespace tire_tire_test {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
+using crashfit::test::kPi;
+using crashfit::test::kDeg;
 constexpr double kFz = 4000.0;  // N, a passenger-car corner
 constexpr double kMu = 0.75;    // dry asphalt skid friction (models.md)
 
@@ -657,5 +658,5 @@ TEST(TireBrush, BrakingReducesCorneringForceAndMeetsTheLockedWheel) {
   measured("brush: largest rise of F_y with light braking, rel.", worst_rise, 0.01);
 }
 
-}  // namespace
+}  // namespace tire_tire_test
 }  // namespace crashfit::tire

@@ -7,10 +7,12 @@
 
 #include <cmath>
 
-namespace crashfit::uncertainty {
-namespace {
+#include "tests/support/conversions.h"
 
-constexpr double kKph = 1.0 / 3.6;  // m/s
+namespace crashfit::uncertainty {
+namespace uncertainty_corridor_test {
+
+using crashfit::test::kKph;  // m/s
 
 // The paper's upper bound exactly as printed (three pieces), in kph, for |Δv| in kph.
 double paper_high_kph(double m) {
@@ -101,5 +103,5 @@ TEST(Corridor, NoneKeepsTheReading) {
   EXPECT_STREQ(corridor_model_name(scenario::CorridorModel::Paper), "paper");
 }
 
-}  // namespace
+}  // namespace uncertainty_corridor_test
 }  // namespace crashfit::uncertainty

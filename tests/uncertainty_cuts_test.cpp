@@ -18,12 +18,16 @@
 #include "tests/support/fixed_object.h"
 #include "vehicle/crush_profile.h"
 #include "vehicle/inertia.h"
+#include "tests/support/conversions.h"
+#include "tests/support/bundled.h"
 
 namespace crashfit::uncertainty {
-namespace {
+namespace uncertainty_cuts_test {
 
-constexpr double kFt = 0.3048, kMph = 0.44704, kDeg = std::numbers::pi / 180.0;
-const std::string kIptm = std::string(CRASHFIT_SOURCE_DIR) + "/scenarios/iptm-2018-test3.toml";
+using crashfit::test::kFt;
+using crashfit::test::kMph;
+using crashfit::test::kDeg;
+using crashfit::test::kIptm;
 
 std::string iptm_text() {
   std::ifstream f(kIptm, std::ios::binary);
@@ -381,13 +385,13 @@ TEST(Cuts, LikelihoodWeightingIsThreadInvariantAndMovesTowardsTheTruth) {
   }
 }
 
-}  // namespace
+}  // namespace uncertainty_cuts_test
 }  // namespace crashfit::uncertainty
 
 #include "tests/support/defaults.h"
 
 namespace crashfit::uncertainty {
-namespace {
+namespace uncertainty_cuts_test {
 
 // Every default of CutsDef is its in-class value and what cuts_defaults() returns, as cuts.h
 // documents them.
@@ -399,5 +403,5 @@ TEST(Cuts, DefaultsAreTheInClassValues) {
   expect_default<std::uint64_t>(in_class.weighted_trials, fn.weighted_trials, 2000, "weighted_trials");
 }
 
-}  // namespace
+}  // namespace uncertainty_cuts_test
 }  // namespace crashfit::uncertainty

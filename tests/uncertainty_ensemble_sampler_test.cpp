@@ -14,40 +14,23 @@
 
 #include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <cstdint>
 #include <memory>
 #include <mutex>
-#include <new>
 #include <numbers>
 #include <tuple>
 
+#include "tests/support/allocation_counter.h"
 #include "units/input_error.h"
 
-// Counting allocations, for the allocation-free step.
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void* counted_alloc(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n > 0 ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-void* operator new(std::size_t n) { return counted_alloc(n); }
-void* operator new[](std::size_t n) { return counted_alloc(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-
 namespace crashfit::uncertainty {
-namespace {
+namespace uncertainty_ensemble_sampler_test {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The locked-wheel slide: d = v²/(2μg), μ = 0.75, d_obs = 20 m ± 1 m, v ~ U[5, 40] m/s.
-constexpr double kMu = 0.75, kG = 9.80665, kDobs = 20.0, kSigmaD = 1.0;
+using crashfit::test::kG;
+constexpr double kMu = 0.75, kDobs = 20.0, kSigmaD = 1.0;
 double slide_log_likelihood(double v) {
   const double r = (v * v / (2.0 * kMu * kG) - kDobs) / kSigmaD;
   return -0.5 * r * r;
@@ -553,20 +536,18 @@ TEST(EnsembleSampler, AStepDoesNotAllocate) {
     ASSERT_TRUE(s.ready());
     s.reserve(200);
     for (int i = 0; i < 5; ++i) s.step();  // the warm-up, and the threads' first tasks
-    g_allocations = 0;
-    g_counting = true;
+    const long before = crashfit::test::allocations();
     for (int i = 0; i < 200; ++i) s.step();  // storing every one
-    g_counting = false;
-    EXPECT_EQ(g_allocations.load(), 0) << threads;
+    EXPECT_EQ(crashfit::test::allocations() - before, 0) << threads;
     EXPECT_EQ(s.stored_steps(), 200u);
   }
 }
 
-}  // namespace
+}  // namespace uncertainty_ensemble_sampler_test
 }  // namespace crashfit::uncertainty
 
 namespace crashfit::uncertainty {
-namespace {
+namespace uncertainty_ensemble_sampler_test {
 
 // Two modes in x, N(−4, 0.5²) with weight 0.3 and N(+4, 0.5²) with weight 0.7, and y ~ N(0, 1),
 // on the box [−10, 10]². Walkers start uniform over the box, so each mode holds about half of
@@ -623,13 +604,14 @@ TEST(EnsembleSampler, ModeJumpShareIsCheckedAndPartOfTheIdentity) {
   EXPECT_TRUE(same_result(back, a));
 }
 
-}  // namespace
+}  // namespace uncertainty_ensemble_sampler_test
 }  // namespace crashfit::uncertainty
 
 #include "tests/support/defaults.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::uncertainty {
-namespace {
+namespace uncertainty_ensemble_sampler_test {
 
 // Every default of SamplerDef is its in-class value and what sampler_defaults() returns, as
 // ensemble_sampler.h documents them.
@@ -643,5 +625,5 @@ TEST(EnsembleSampler, DefaultsAreTheInClassValues) {
   expect_default<std::uint64_t>(in_class.ess_check_every, fn.ess_check_every, 100, "ess_check_every");
 }
 
-}  // namespace
+}  // namespace uncertainty_ensemble_sampler_test
 }  // namespace crashfit::uncertainty

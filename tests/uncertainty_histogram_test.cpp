@@ -10,7 +10,7 @@
 #include <vector>
 
 namespace crashfit::uncertainty {
-namespace {
+namespace uncertainty_histogram_test {
 
 QuantityStats stats_of(const std::vector<double>& v) {
   QuantityStats s;
@@ -109,5 +109,5 @@ TEST(Histogram, MergeIsExactInAnyOrder) {
   EXPECT_EQ(total, whole.count);
 }
 
-}  // namespace
+}  // namespace uncertainty_histogram_test
 }  // namespace crashfit::uncertainty

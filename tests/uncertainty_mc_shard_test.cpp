@@ -11,7 +11,7 @@
 #include "units/input_error.h"
 
 namespace crashfit::uncertainty {
-namespace {
+namespace uncertainty_mc_shard_test {
 
 TEST(McShard, PartialJsonRoundTripsExactly) {
   const McResult r = run_monte_carlo(test::iptm_scenario(), test::two_corridor_study(5000));
@@ -44,5 +44,5 @@ TEST(McShard, PartialReaderRefusesBadFiles) {
   refused(bad, "v1", "runs[0].trials");
 }
 
-}  // namespace
+}  // namespace uncertainty_mc_shard_test
 }  // namespace crashfit::uncertainty

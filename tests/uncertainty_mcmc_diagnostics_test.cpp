@@ -14,7 +14,7 @@
 #include "uncertainty/rng.h"
 
 namespace crashfit::uncertainty {
-namespace {
+namespace uncertainty_mcmc_diagnostics_test {
 
 double normal(Stream& g) {
   const double u1 = g.uniform01_open_low(), u2 = g.uniform01();
@@ -191,5 +191,5 @@ TEST(McmcDiagnostics, ProbabilityOfAStatementHasItsStandardError) {
   EXPECT_TRUE(std::isnan(all.mcse));
 }
 
-}  // namespace
+}  // namespace uncertainty_mcmc_diagnostics_test
 }  // namespace crashfit::uncertainty

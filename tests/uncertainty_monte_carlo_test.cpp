@@ -17,13 +17,16 @@
 #include "edr/scenario_correction.h"
 #include "tests/support/allocation_counter.h"
 #include "vehicle/crush_profile.h"
+#include "tests/support/conversions.h"
+#include "tests/support/bundled.h"
 
 
 namespace crashfit::uncertainty {
-namespace {
+namespace uncertainty_monte_carlo_test {
 
-constexpr double kMph = 0.44704, kIn = 0.0254;
-const std::string kIptm = std::string(CRASHFIT_SOURCE_DIR) + "/scenarios/iptm-2018-test3.toml";
+using crashfit::test::kMph;
+using crashfit::test::kIn;
+using crashfit::test::kIptm;
 
 scenario::Scenario iptm() {
   scenario::Scenario s = scenario::load_scenario_file(kIptm);
@@ -548,13 +551,13 @@ TEST(MonteCarlo, EstimatedInertiaCarriesTheMeasuredSpread) {
   EXPECT_EQ(r.inputs.back().target, "vehicles.chevy.yaw_inertia");
 }
 
-}  // namespace
+}  // namespace uncertainty_monte_carlo_test
 }  // namespace crashfit::uncertainty
 
 #include "tests/support/defaults.h"
 
 namespace crashfit::uncertainty {
-namespace {
+namespace uncertainty_monte_carlo_test {
 
 // Every default of McDef is its in-class value and what mc_defaults() returns, as monte_carlo.h
 // documents them; its correction is edr's own defaults.
@@ -571,5 +574,5 @@ TEST(MonteCarlo, DefaultsAreTheInClassValues) {
   }
 }
 
-}  // namespace
+}  // namespace uncertainty_monte_carlo_test
 }  // namespace crashfit::uncertainty

@@ -11,9 +11,10 @@
 #include <limits>
 
 #include "uncertainty/ensemble_sampler.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::uncertainty {
-namespace {
+namespace uncertainty_sbc_test {
 
 TEST(Sbc, RanksHistogramsAndChiSquare) {
   const std::vector<double> draws{3.0, 1.0, 2.0, 2.0, 5.0};
@@ -52,7 +53,8 @@ TEST(Sbc, RanksHistogramsAndChiSquare) {
 
 // The slide: v ~ U[5, 40] m/s, d = v²/(2μg) observed with Gaussian noise of 1 m; the posterior
 // assumes σ_assumed.
-constexpr double kMu = 0.75, kG = 9.80665, kNoise = 1.0;
+using crashfit::test::kG;
+constexpr double kMu = 0.75, kNoise = 1.0;
 
 SbcResult slide_sbc(double sigma_assumed, std::uint64_t replications) {
   SbcProblem<double> p;
@@ -113,5 +115,5 @@ TEST(Sbc, DetectsAMisSpecifiedSigma) {
   EXPECT_LT(wide.histogram.front() + wide.histogram.back(), 100u / 20u);  // half the uniform's 10: measured 0 + 0
 }
 
-}  // namespace
+}  // namespace uncertainty_sbc_test
 }  // namespace crashfit::uncertainty

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 namespace crashfit::uncertainty {
-namespace {
+namespace uncertainty_study_test {
 
 // The header names the scenario by the SHA-256 of its text: FIPS 180-2's test vector "abc" gives
 // its published digest, so two files that differ in one byte give two headers.
@@ -25,5 +25,5 @@ TEST(Study, HeaderNamesTheScenarioByItsText) {
   EXPECT_NE(study_header(s).scenario_sha256, h.scenario_sha256);
 }
 
-}  // namespace
+}  // namespace uncertainty_study_test
 }  // namespace crashfit::uncertainty

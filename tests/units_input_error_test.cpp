@@ -7,7 +7,7 @@
 #include "units/units.h"
 
 namespace crashfit {
-namespace {
+namespace units_input_error_test {
 
 TEST(FormatLocation, AllParts) {
   EXPECT_EQ(format_location({"scenarios/x.toml", 12, "vehicles[0].weight"}),
@@ -72,5 +72,5 @@ TEST(QuoteForMessage, EscapesAndCuts) {
   EXPECT_EQ(quote_for_message("", 4, true), "\"\"");
 }
 
-}  // namespace
+}  // namespace units_input_error_test
 }  // namespace crashfit

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 namespace crashfit::units {
-namespace {
+namespace units_suggest_test {
 
 const std::vector<std::string> kTargetKeys = {"target", "vehicle", "tolerance_position", "tolerance_heading",
                                               "tolerance_displacement", "tolerance_rotation", "point", "crush",
@@ -51,5 +51,5 @@ TEST(ClosestSpelling, NearestThenFirstListed) {
   EXPECT_EQ(closest_spelling("ab", {"abc", "abd"}), "abc");  // a tie: the first listed
 }
 
-}  // namespace
+}  // namespace units_suggest_test
 }  // namespace crashfit::units

@@ -13,15 +13,17 @@
 #include <string_view>
 #include <vector>
 
+#include "tests/support/conversions.h"
+
 namespace crashfit::units {
-namespace {
+namespace units_units_test {
 
 // The exact definitions the module must reproduce, written out independently of units.cpp.
-constexpr double kFt = 0.3048;
-constexpr double kIn = 0.0254;
-constexpr double kMph = 0.44704;
-constexpr double kLbf = 4.4482216152605;
-constexpr double kSlug = 4.4482216152605 / 0.3048;
+using crashfit::test::kFt;
+using crashfit::test::kIn;
+using crashfit::test::kMph;
+using crashfit::test::kLbf;
+using crashfit::test::kSlug;
 
 bool contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;
@@ -526,5 +528,5 @@ TEST(UnitsMassOrWeight, RejectsOthersNamingBothOptions) {
   EXPECT_EQ(parse_mass_or_weight("inf kg").failure, ParseFailure::NotFinite);
 }
 
-}  // namespace
+}  // namespace units_units_test
 }  // namespace crashfit::units

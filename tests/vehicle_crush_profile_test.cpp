@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
-namespace crashfit::vehicle {
-namespace {
+#include "tests/support/conversions.h"
 
-constexpr double kIn = 0.0254, kFt = 0.3048;
+namespace crashfit::vehicle {
+namespace vehicle_crush_profile_test {
+
+using crashfit::test::kIn;
+using crashfit::test::kFt;
 
 scenario::CrushProfileEvidence profile(double L_in, double D_in, std::vector<double> c_in,
                                        scenario::Side side = scenario::Side::Right) {
@@ -112,5 +115,5 @@ TEST(CrushProfile, ResolvesImpulseCentroidFromTheBundledProfile) {
   EXPECT_NEAR(s.impact->r_1P_m.y() / kIn, 26.97, 0.01);   // Table 2: 27.0 in
 }
 
-}  // namespace
+}  // namespace vehicle_crush_profile_test
 }  // namespace crashfit::vehicle

@@ -9,7 +9,7 @@
 #include "vehicle/inertia.h"
 
 namespace crashfit::vehicle {
-namespace {
+namespace vehicle_inertia_accuracy_test {
 
 const EstimateError& body(const InertiaAccuracy& a, const std::string& type) {
   for (const auto& e : a.by_body_type) {
@@ -156,5 +156,5 @@ TEST(InertiaAccuracy, TooFewEntriesIsInputError) {
   EXPECT_THROW(inertia_accuracy(t, inertia_accuracy_defaults()), InputError);
 }
 
-}  // namespace
+}  // namespace vehicle_inertia_accuracy_test
 }  // namespace crashfit::vehicle

@@ -2,10 +2,15 @@
 
 #include <gtest/gtest.h>
 
-namespace crashfit::vehicle {
-namespace {
+#include "tests/support/conversions.h"
 
-constexpr double kLbf = 4.4482216152605, kG = 9.80665, kIn = 0.0254, kSlugFt2 = 14.593902937206364 * 0.3048 * 0.3048;
+namespace crashfit::vehicle {
+namespace vehicle_inertia_test {
+
+using crashfit::test::kLbf;
+using crashfit::test::kG;
+using crashfit::test::kIn;
+using crashfit::test::kSlugFt2;
 
 // Appendix 2 evaluates I = 0.1478·m·OL·WB in slug and ft and prints 1.837e3 slug·ft² for the Chevy
 // and 2.683e3 for the Buick; Table 3 gives 1836.7 and 2683.3.
@@ -36,5 +41,5 @@ TEST(Inertia, ScalesLinearly) {
   EXPECT_DOUBLE_EQ(macinnis_yaw_inertia(1500, 9.6, 2.8), 2 * base);
 }
 
-}  // namespace
+}  // namespace vehicle_inertia_test
 }  // namespace crashfit::vehicle

@@ -10,11 +10,13 @@
 #include <numbers>
 #include <string>
 
-namespace crashfit::vehicle {
-namespace {
+#include "tests/support/conversions.h"
 
-constexpr double kIn = 0.0254;
-constexpr double kPi = std::numbers::pi;
+namespace crashfit::vehicle {
+namespace vehicle_outline_test {
+
+using crashfit::test::kIn;
+using crashfit::test::kPi;
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -221,5 +223,5 @@ TEST(Place, RoundTrip) {
   EXPECT_LT(worst, 1e-13);  // measured 6.7e-15 m
 }
 
-}  // namespace
+}  // namespace vehicle_outline_test
 }  // namespace crashfit::vehicle

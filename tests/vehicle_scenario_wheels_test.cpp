@@ -10,7 +10,7 @@
 #include "units/input_error.h"
 
 namespace crashfit::vehicle {
-namespace {
+namespace vehicle_scenario_wheels_test {
 
 // The IPTM Chevrolet (scenarios/iptm-2018-test3.toml) in SI.
 scenario::VehicleDef chevy_def() {
@@ -65,5 +65,5 @@ TEST(ScenarioWheels, CgOutsideTheWheelbaseIsAnInputError) {
   EXPECT_THROW(wheel_layout(v, LoadTransfer::Static), InputError);
 }
 
-}  // namespace
+}  // namespace vehicle_scenario_wheels_test
 }  // namespace crashfit::vehicle

@@ -5,16 +5,18 @@
 
 #include "tests/support/validation.h"
 #include "vehicle/validation.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::vehicle {
-namespace {
+namespace vehicle_validation_impact_test {
 
 using scenario::Vec2;
 using test::any_contains;
 using test::iptm;
 using test::refusal;
 using test::warnings;
-constexpr double kIn = 0.0254, kMph = 0.44704;
+using crashfit::test::kIn;
+using crashfit::test::kMph;
 
 TEST(Validation, AtRestContradictions) {
   scenario::Scenario s = iptm();
@@ -54,5 +56,5 @@ TEST(Validation, MonteCarloOffsetsOnTheBody) {
   EXPECT_TRUE(any_contains(warnings(s), "take EDR \"A\" up to 0.5 in outside vehicle \"chevy\""));
 }
 
-}  // namespace
+}  // namespace vehicle_validation_impact_test
 }  // namespace crashfit::vehicle

@@ -12,12 +12,14 @@
 #include "tests/support/mirror.h"
 #include "tests/support/validation.h"
 #include "vehicle/inertia.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::vehicle {
-namespace {
+namespace vehicle_validation_test {
 
 using scenario::Vec2;
-constexpr double kIn = 0.0254, kFt = 0.3048;
+using crashfit::test::kIn;
+using crashfit::test::kFt;
 
 using test::any_contains;
 using test::iptm;
@@ -153,5 +155,5 @@ TEST(Validation, CentroidAgainstTheCrush) {
   EXPECT_TRUE(any_contains(warnings(s), "deeper than the crush measured there"));
 }
 
-}  // namespace
+}  // namespace vehicle_validation_test
 }  // namespace crashfit::vehicle

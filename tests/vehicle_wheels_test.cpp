@@ -6,11 +6,13 @@
 #include <limits>
 #include <numeric>
 
+#include "tests/support/conversions.h"
+
 
 namespace crashfit::vehicle {
-namespace {
+namespace vehicle_wheels_test {
 
-constexpr double kG = geom::kStandardGravity_mps2;
+using crashfit::test::kG;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A mid-size car: 1500 kg, WB 2.7 m, CG 1.1 m behind the front axle (front-heavy), tracks
@@ -123,5 +125,5 @@ TEST(Wheels, NonFiniteAccelerationGivesStaticLoads) {
   for (int i = 0; i < kWheelCount; ++i) EXPECT_EQ(fz[i], w.static_load_N[i]);
 }
 
-}  // namespace
+}  // namespace vehicle_wheels_test
 }  // namespace crashfit::vehicle

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/cli.h"
+#include "tests/support/bundled.h"
 
 namespace crashfit::test_support {
 
@@ -34,7 +35,7 @@ inline std::string read(const std::string& path) {
 }
 
 // The bundled IPTM 2018 test 3 scenario.
-inline const std::string kIptm = std::string(CRASHFIT_SOURCE_DIR) + "/scenarios/iptm-2018-test3.toml";
+using crashfit::test::kIptm;
 
 // A copy of the bundled scenario with one text replaced, written to a temporary file
 // crashfit_cli_<name>.toml.

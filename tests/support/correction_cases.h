@@ -11,18 +11,19 @@
 
 #include "edr/correction.h"
 #include "geom/frames.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::edr::correction_cases {
 
 // Exact conversion factors (the test's edge; the library is SI only).
-inline constexpr double kFt = 0.3048;
-inline constexpr double kIn = 0.0254;
-inline constexpr double kMph = 0.44704;
-inline constexpr double kLbf = 4.4482216152605;
-inline constexpr double kG = 9.80665;
-inline constexpr double kSlug = kLbf / kFt;  // kg (lbf·s²/ft)
-inline constexpr double kPi = std::numbers::pi;
-inline constexpr double kDeg = kPi / 180.0;
+using crashfit::test::kFt;
+using crashfit::test::kIn;
+using crashfit::test::kMph;
+using crashfit::test::kLbf;
+using crashfit::test::kG;
+using crashfit::test::kSlug;  // kg (lbf·s²/ft)
+using crashfit::test::kPi;
+using crashfit::test::kDeg;
 
 inline double mph(double v_mps) { return v_mps / kMph; }
 inline double ft(double x_m) { return x_m / kFt; }

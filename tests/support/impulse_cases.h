@@ -14,13 +14,18 @@
 
 #include "geom/frames.h"
 #include "sim/impulse.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::sim::impulse_cases {
 
-inline constexpr double kFt = 0.3048, kIn = 0.0254, kMph = 0.44704, kLbf = 4.4482216152605, kG = 9.80665,
-                        kSlug = 14.593902937;
-inline constexpr double kPi = std::numbers::pi;
-inline constexpr double kDeg = kPi / 180.0;
+using crashfit::test::kFt;
+using crashfit::test::kIn;
+using crashfit::test::kMph;
+using crashfit::test::kLbf;
+using crashfit::test::kG;
+inline constexpr double kSlug = 14.593902937;
+using crashfit::test::kPi;
+using crashfit::test::kDeg;
 
 inline bool finite(double x) { return std::isfinite(x); }
 inline bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }

@@ -5,14 +5,13 @@
 #include <string>
 
 #include "scenario/scenario.h"
+#include "tests/support/bundled.h"
 #include "vehicle/crush_profile.h"
 
 namespace crashfit::test {
 
-inline const std::string kIptmScenario = std::string(CRASHFIT_SOURCE_DIR) + "/scenarios/iptm-2018-test3.toml";
-
 inline scenario::Scenario iptm_scenario() {
-  scenario::Scenario s = scenario::load_scenario_file(kIptmScenario);
+  scenario::Scenario s = scenario::load_scenario_file(kIptm);
   vehicle::resolve_impulse_centroids(s);
   return s;
 }

@@ -13,13 +13,14 @@
 #include <string>
 
 #include "scenario/scenario.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::scenario::fixture {
 
 // Exact definitions (NIST SP 811), written out here so that the test does not trust the units
 // module it is checking the loader against.
 inline constexpr double kLbf_N = 4.4482216152605;
-inline constexpr double kG = 9.80665;
+using crashfit::test::kG;
 inline constexpr double kIn_m = 0.0254;
 inline constexpr double kFt_m = 0.3048;
 inline constexpr double kMph_mps = 0.44704;

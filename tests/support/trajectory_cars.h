@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "sim/trajectory.h"
+#include "tests/support/conversions.h"
 
 namespace crashfit::test::trajectory_cars {
 
@@ -17,9 +18,14 @@ using vehicle::FR;
 using vehicle::RL;
 using vehicle::RR;
 
-inline constexpr double kG = 9.80665, kPi = std::numbers::pi, kDeg = kPi / 180.0;
-inline constexpr double kFt = 0.3048, kIn = 0.0254, kMph = 0.44704, kLbf = 4.4482216152605;
-inline constexpr double kSlugFt2 = 14.593902937206364 * kFt * kFt;
+using crashfit::test::kG;
+using crashfit::test::kPi;
+using crashfit::test::kDeg;
+using crashfit::test::kFt;
+using crashfit::test::kIn;
+using crashfit::test::kMph;
+using crashfit::test::kLbf;
+using crashfit::test::kSlugFt2;
 
 inline tire::WheelParams mode(tire::WheelMode m) {
   tire::WheelParams w;
