@@ -17,8 +17,7 @@ namespace crashfit::app {
 namespace app_cli_test {
 
 using namespace test_support;
-using crashfit::test::kMph;
-using crashfit::test::kFt;
+using crashfit::test::kMph, crashfit::test::kFt;
 
 // The acceptance run: the EDR A-D table matching Appendix 2 and Tables 5 and 7.
 TEST(Cli, CorrectPrintsTheEdrTable) {

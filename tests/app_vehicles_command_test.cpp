@@ -14,8 +14,7 @@
 namespace crashfit::app {
 namespace app_vehicles_command_test {
 
-using crashfit::test::kG;
-using crashfit::test::kLbf;
+using crashfit::test::kG, crashfit::test::kLbf;
 using namespace test_support;
 
 // One directory per test: ctest runs the tests of this file in parallel processes.

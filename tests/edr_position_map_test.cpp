@@ -17,10 +17,7 @@
 namespace crashfit::edr {
 namespace edr_position_map_test {
 
-using crashfit::test::kMph;
-using crashfit::test::kKph;
-using crashfit::test::kIn;
-using crashfit::test::kIptm;
+using crashfit::test::kMph, crashfit::test::kKph, crashfit::test::kIn, crashfit::test::kIptm;
 
 const MapFigure& figure(const std::vector<MapFigure>& f, const std::string& id) {
   for (const auto& x : f)

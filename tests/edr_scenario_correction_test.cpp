@@ -14,9 +14,7 @@
 namespace crashfit::edr {
 namespace edr_scenario_correction_test {
 
-using crashfit::test::kMph;
-using crashfit::test::kFt;
-using crashfit::test::kIptm;
+using crashfit::test::kMph, crashfit::test::kFt, crashfit::test::kIptm;
 
 const EdrCorrection& by_id(const ScenarioCorrection& c, const std::string& id) {
   for (const auto& e : c.edrs)

@@ -12,8 +12,7 @@
 namespace crashfit::geom {
 namespace geom_angle_test {
 
-using crashfit::test::kPi;
-using crashfit::test::kDeg;
+using crashfit::test::kPi, crashfit::test::kDeg;
 
 TEST(WrapAngle, IntoOneTurnHalfOpenAtMinusPi) {
   EXPECT_EQ(wrap_angle(0.0), 0.0);

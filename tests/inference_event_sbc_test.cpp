@@ -21,10 +21,7 @@ namespace inference_event_sbc_test {
 using scenario::FitParameterKind;
 using scenario::FitTargetKind;
 
-using crashfit::test::kFt;
-using crashfit::test::kIn;
-using crashfit::test::kDeg;
-using crashfit::test::kMph;
+using crashfit::test::kFt, crashfit::test::kIn, crashfit::test::kDeg, crashfit::test::kMph;
 
 optimizer::FitProblem tbone() {
   scenario::FitDef f;

@@ -18,10 +18,7 @@ namespace optimizer_fit_problem_test {
 using scenario::FitParameterKind;
 using scenario::FitTargetKind;
 
-using crashfit::test::kMph;
-using crashfit::test::kFt;
-using crashfit::test::kIn;
-using crashfit::test::kDeg;
+using crashfit::test::kMph, crashfit::test::kFt, crashfit::test::kIn, crashfit::test::kDeg;
 // The bundled scenario as read (the impulse centroids not yet resolved from the crush profiles).
 scenario::Scenario iptm() { return scenario::load_scenario_file(test::kIptm); }
 

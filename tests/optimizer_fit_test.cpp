@@ -21,10 +21,7 @@ namespace optimizer_fit_test {
 using scenario::FitParameterKind;
 using scenario::FitTargetKind;
 
-using crashfit::test::kMph;
-using crashfit::test::kFt;
-using crashfit::test::kIn;
-using crashfit::test::kDeg;
+using crashfit::test::kMph, crashfit::test::kFt, crashfit::test::kIn, crashfit::test::kDeg;
 using test::fit_parameter;
 
 scenario::FitTargetDef full_rest(const std::string& vehicle) {

@@ -20,10 +20,7 @@ namespace scenario_uncertainty_test {
 using namespace fixture;
 using test::mirrored;
 
-using crashfit::test::kIn;
-using crashfit::test::kFt;
-using crashfit::test::kDeg;
-using crashfit::test::kKph;
+using crashfit::test::kIn, crashfit::test::kFt, crashfit::test::kDeg, crashfit::test::kKph;
 
 using crashfit::test::kIptm;
 

@@ -13,9 +13,7 @@
 namespace crashfit::scenario {
 namespace scenario_vehicle_spec_test {
 
-using crashfit::test::kG;
-using crashfit::test::kLbf;
-using crashfit::test::kIn;
+using crashfit::test::kG, crashfit::test::kLbf, crashfit::test::kIn;
 
 std::string with_vehicle(const std::string& keys, const std::string& header_extra = "") {
   return "[scenario]\nname = \"spec\"\nunits = \"si\"\nseed = 1\n" + header_extra + "\n[[vehicles]]\nid = \"taurus\"\n" + keys;

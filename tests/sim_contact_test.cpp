@@ -22,10 +22,7 @@ namespace sim_contact_test {
 
 using vehicle::Outline;
 
-using crashfit::test::kIn;
-using crashfit::test::kFt;
-using crashfit::test::kPi;
-using crashfit::test::kDeg;
+using crashfit::test::kIn, crashfit::test::kFt, crashfit::test::kPi, crashfit::test::kDeg;
 
 Vec2 rot(double psi, const Vec2& v) {
   const double c = std::cos(psi), s = std::sin(psi);

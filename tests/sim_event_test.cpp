@@ -17,8 +17,7 @@
 namespace crashfit::sim {
 namespace sim_event_test {
 
-using crashfit::test::kFt;
-using crashfit::test::kDeg;
+using crashfit::test::kFt, crashfit::test::kDeg;
 scenario::Scenario iptm() { return test::iptm_scenario(); }
 
 void set_all(scenario::VehicleDef& v, scenario::WheelMode mode) {

@@ -22,8 +22,7 @@
 namespace crashfit::sim {
 namespace sim_impact_stage_test {
 
-using crashfit::test::kMph;
-using crashfit::test::kDeg;
+using crashfit::test::kMph, crashfit::test::kDeg;
 scenario::Scenario iptm() { return test::iptm_scenario(); }
 
 Mat2 rot(double psi) {

@@ -25,8 +25,7 @@
 namespace crashfit::tire {
 namespace tire_tire_test {
 
-using crashfit::test::kPi;
-using crashfit::test::kDeg;
+using crashfit::test::kPi, crashfit::test::kDeg;
 constexpr double kFz = 4000.0;  // N, a passenger-car corner
 constexpr double kMu = 0.75;    // dry asphalt skid friction (models.md)
 

@@ -24,10 +24,7 @@
 namespace crashfit::uncertainty {
 namespace uncertainty_cuts_test {
 
-using crashfit::test::kFt;
-using crashfit::test::kMph;
-using crashfit::test::kDeg;
-using crashfit::test::kIptm;
+using crashfit::test::kFt, crashfit::test::kMph, crashfit::test::kDeg, crashfit::test::kIptm;
 
 std::string iptm_text() {
   std::ifstream f(kIptm, std::ios::binary);

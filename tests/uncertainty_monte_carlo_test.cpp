@@ -24,9 +24,7 @@
 namespace crashfit::uncertainty {
 namespace uncertainty_monte_carlo_test {
 
-using crashfit::test::kMph;
-using crashfit::test::kIn;
-using crashfit::test::kIptm;
+using crashfit::test::kMph, crashfit::test::kIn, crashfit::test::kIptm;
 
 scenario::Scenario iptm() {
   scenario::Scenario s = scenario::load_scenario_file(kIptm);

@@ -19,11 +19,7 @@ namespace crashfit::units {
 namespace units_units_test {
 
 // The exact definitions the module must reproduce, written out independently of units.cpp.
-using crashfit::test::kFt;
-using crashfit::test::kIn;
-using crashfit::test::kMph;
-using crashfit::test::kLbf;
-using crashfit::test::kSlug;
+using crashfit::test::kFt, crashfit::test::kIn, crashfit::test::kMph, crashfit::test::kLbf, crashfit::test::kSlug;
 
 bool contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;

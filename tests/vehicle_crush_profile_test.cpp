@@ -7,8 +7,7 @@
 namespace crashfit::vehicle {
 namespace vehicle_crush_profile_test {
 
-using crashfit::test::kIn;
-using crashfit::test::kFt;
+using crashfit::test::kIn, crashfit::test::kFt;
 
 scenario::CrushProfileEvidence profile(double L_in, double D_in, std::vector<double> c_in,
                                        scenario::Side side = scenario::Side::Right) {

@@ -7,10 +7,7 @@
 namespace crashfit::vehicle {
 namespace vehicle_inertia_test {
 
-using crashfit::test::kLbf;
-using crashfit::test::kG;
-using crashfit::test::kIn;
-using crashfit::test::kSlugFt2;
+using crashfit::test::kLbf, crashfit::test::kG, crashfit::test::kIn, crashfit::test::kSlugFt2;
 
 // Appendix 2 evaluates I = 0.1478·m·OL·WB in slug and ft and prints 1.837e3 slug·ft² for the Chevy
 // and 2.683e3 for the Buick; Table 3 gives 1836.7 and 2683.3.

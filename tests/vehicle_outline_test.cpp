@@ -15,8 +15,7 @@
 namespace crashfit::vehicle {
 namespace vehicle_outline_test {
 
-using crashfit::test::kIn;
-using crashfit::test::kPi;
+using crashfit::test::kIn, crashfit::test::kPi;
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 

@@ -15,8 +15,7 @@ using test::any_contains;
 using test::iptm;
 using test::refusal;
 using test::warnings;
-using crashfit::test::kIn;
-using crashfit::test::kMph;
+using crashfit::test::kIn, crashfit::test::kMph;
 
 TEST(Validation, AtRestContradictions) {
   scenario::Scenario s = iptm();

@@ -18,8 +18,7 @@ namespace crashfit::vehicle {
 namespace vehicle_validation_test {
 
 using scenario::Vec2;
-using crashfit::test::kIn;
-using crashfit::test::kFt;
+using crashfit::test::kIn, crashfit::test::kFt;
 
 using test::any_contains;
 using test::iptm;

@@ -16,14 +16,7 @@
 namespace crashfit::edr::correction_cases {
 
 // Exact conversion factors (the test's edge; the library is SI only).
-using crashfit::test::kFt;
-using crashfit::test::kIn;
-using crashfit::test::kMph;
-using crashfit::test::kLbf;
-using crashfit::test::kG;
-using crashfit::test::kSlug;  // kg (lbf·s²/ft)
-using crashfit::test::kPi;
-using crashfit::test::kDeg;
+using crashfit::test::kFt, crashfit::test::kIn, crashfit::test::kMph, crashfit::test::kLbf, crashfit::test::kG, crashfit::test::kSlug, crashfit::test::kPi, crashfit::test::kDeg;  // kg (lbf·s²/ft)
 
 inline double mph(double v_mps) { return v_mps / kMph; }
 inline double ft(double x_m) { return x_m / kFt; }

@@ -18,14 +18,9 @@
 
 namespace crashfit::sim::impulse_cases {
 
-using crashfit::test::kFt;
-using crashfit::test::kIn;
-using crashfit::test::kMph;
-using crashfit::test::kLbf;
-using crashfit::test::kG;
+using crashfit::test::kFt, crashfit::test::kIn, crashfit::test::kMph, crashfit::test::kLbf, crashfit::test::kG;
 inline constexpr double kSlug = 14.593902937;
-using crashfit::test::kPi;
-using crashfit::test::kDeg;
+using crashfit::test::kPi, crashfit::test::kDeg;
 
 inline bool finite(double x) { return std::isfinite(x); }
 inline bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }

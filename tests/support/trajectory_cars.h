@@ -18,14 +18,7 @@ using vehicle::FR;
 using vehicle::RL;
 using vehicle::RR;
 
-using crashfit::test::kG;
-using crashfit::test::kPi;
-using crashfit::test::kDeg;
-using crashfit::test::kFt;
-using crashfit::test::kIn;
-using crashfit::test::kMph;
-using crashfit::test::kLbf;
-using crashfit::test::kSlugFt2;
+using crashfit::test::kG, crashfit::test::kPi, crashfit::test::kDeg, crashfit::test::kFt, crashfit::test::kIn, crashfit::test::kMph, crashfit::test::kLbf, crashfit::test::kSlugFt2;
 
 inline tire::WheelParams mode(tire::WheelMode m) {
   tire::WheelParams w;
