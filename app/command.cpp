@@ -105,6 +105,10 @@ void add_units_option(CLI::App& cmd, std::string& units) {
   cmd.add_option("--units", units, "Display units (default: the scenario's)")->check(CLI::IsMember({"us", "si"}));
 }
 
+void add_json_flag(CLI::App& cmd, bool& json, const std::string& instead_of) {
+  cmd.add_flag("--json", json, "Write SI JSON instead of " + instead_of);
+}
+
 void add_units_and_vehicles_options(CLI::App& cmd, ScenarioOptions& o) {
   add_units_option(cmd, o.units);
   add_vehicles_option(cmd, o.vehicles);

@@ -75,6 +75,9 @@ units::DisplaySystem display_system(const scenario::Scenario& s, const std::stri
 // Adds the --units option with its check.
 void add_units_option(CLI::App& cmd, std::string& units);
 
+// Adds the --json flag: SI JSON on stdout instead of `instead_of` (the command's table or tables).
+void add_json_flag(CLI::App& cmd, bool& json, const std::string& instead_of = "the table");
+
 // Adds --units and then --vehicles (add_units_option, add_vehicles_option).
 void add_units_and_vehicles_options(CLI::App& cmd, ScenarioOptions& o);
 

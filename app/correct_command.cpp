@@ -51,7 +51,7 @@ Command add_correct_command(CLI::App& parent) {
   cmd->add_option("scenario", o->scenario, "Scenario file (TOML)")->required();
   cmd->add_option("--edr", o->edr, "Correct only the EDR with this id");
   add_units_and_vehicles_options(*cmd, *o);
-  cmd->add_flag("--json", o->json, "Write SI JSON instead of the table");
+  add_json_flag(*cmd, o->json);
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_correct(*o, out, err); }};
 }
 

@@ -60,7 +60,7 @@ Command add_cuts_command(CLI::App& parent) {
   cmd->add_option("--threads", o->threads, "Worker threads (default: all cores); the result does not depend on it")
       ->check(CLI::Range(1u, 4096u));
   add_units_and_vehicles_options(*cmd, *o);
-  cmd->add_flag("--json", o->json, "Write SI JSON instead of the tables");
+  add_json_flag(*cmd, o->json, "the tables");
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_cuts_command(*o, out, err); }};
 }
 

@@ -67,7 +67,7 @@ Command add_fit_command(CLI::App& parent) {
   cmd->add_option("--variant", o->variant, "Run the [fit.variants.NAME] configuration: [fit] with its parameters and targets added");
   add_units_and_vehicles_options(*cmd, *o);
   cmd->add_option("--out", o->out_dir, "Write fit.svg (the convergence trace) and plan.svg (the fitted event) into this directory");
-  cmd->add_flag("--json", o->json, "Write SI JSON instead of the table");
+  add_json_flag(*cmd, o->json);
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_fit_command(*o, out, err); }};
 }
 

@@ -41,7 +41,7 @@ Command add_impact_command(CLI::App& parent) {
       "impact", "Post-impact state of both vehicles from the impulse-momentum model (Brach / Kudlich-Slibar)");
   cmd->add_option("scenario", o->scenario, "Scenario file (TOML)")->required();
   add_units_and_vehicles_options(*cmd, *o);
-  cmd->add_flag("--json", o->json, "Write SI JSON instead of the table");
+  add_json_flag(*cmd, o->json);
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_impact(*o, out, err); }};
 }
 

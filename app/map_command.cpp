@@ -50,7 +50,7 @@ Command add_map_command(CLI::App& parent) {
                   "else the first \"local\" one)");
   add_units_and_vehicles_options(*cmd, *o);
   cmd->add_option("--out", o->out_dir, "Write one SVG per figure (fig27.svg ... fig32d.svg) into this directory");
-  cmd->add_flag("--json", o->json, "Write SI JSON (with the grid values) instead of the table");
+  add_json_flag(*cmd, o->json, "the table (with the grid values)");
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_map(*o, out, err); }};
 }
 

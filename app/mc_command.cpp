@@ -223,7 +223,7 @@ Command add_mc_command(CLI::App& parent) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out", o->out_dir, "Write an SVG histogram per EDR, quantity and corridor into this directory");
   add_units_and_vehicles_options(*cmd, *o);
-  cmd->add_flag("--json", o->json, "Write SI JSON instead of the tables");
+  add_json_flag(*cmd, o->json, "the tables");
   cmd->add_flag("--cuts", o->cuts,
                 "Apply the selection cuts of `crashfit cuts` (bounds on |Δv1|, |Δω1|, |Δω2| from post-impact "
                 "simulation, [uncertainty.cuts]) and report the acceptance (Figures 24-25)");
@@ -241,7 +241,7 @@ Command add_merge_command(CLI::App& parent) {
   cmd->add_option("parts", o->parts, "Partial results (JSON), one per shard, in any order")->required();
   cmd->add_option("--out", o->out_dir, "Write an SVG histogram per EDR, quantity and corridor into this directory");
   add_units_option(*cmd, o->units);
-  cmd->add_flag("--json", o->json, "Write SI JSON instead of the tables");
+  add_json_flag(*cmd, o->json, "the tables");
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_merge(*o, out, err); }};
 }
 

@@ -163,7 +163,7 @@ Command add_posterior_command(CLI::App& parent) {
   cmd->add_option("--merge", o->merge, "Summarise these partial results of --shard (exactly the single run's result)");
   add_units_and_vehicles_options(*cmd, *o);
   cmd->add_option("--out", o->out_dir, "Write posterior.json, posterior_corner.svg and posterior_trace.svg into this directory");
-  cmd->add_flag("--json", o->json, "Write SI JSON instead of the table");
+  add_json_flag(*cmd, o->json);
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_posterior(*o, out, err); }};
 }
 

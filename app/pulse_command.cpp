@@ -211,7 +211,7 @@ Command add_pulse_command(CLI::App& parent) {
   cmd->add_option("--cfc", o->cfc_hz, "SAE J211-1 filter class of the accelerations (0: no filter)")->capture_default_str();
   add_units_and_vehicles_options(*cmd, *o);
   cmd->add_option("--out", o->out_dir, "Write pulse.svg (the traces) into this directory");
-  cmd->add_flag("--json", o->json, "Write SI JSON instead of the table");
+  add_json_flag(*cmd, o->json);
   cmd->add_option("--synthesize", o->synthesize,
                   "Instead of reading a pulse: write the EDR's pulse from the scenario's impact spread over a finite "
                   "pulse (sim/finite_impact.h) to this CSV file, then analyse it beside the simulated Δv at the CG");

@@ -48,7 +48,7 @@ Command add_simulate_command(CLI::App& parent) {
   cmd->add_option("scenario", o->scenario, "Scenario file (TOML)")->required();
   add_units_and_vehicles_options(*cmd, *o);
   cmd->add_option("--out", o->out_dir, "Write <vehicle>_path.csv and plan.svg into this directory");
-  cmd->add_flag("--json", o->json, "Write SI JSON instead of the table");
+  add_json_flag(*cmd, o->json);
   cmd->add_flag("--resolve-contacts", o->resolve_contacts,
                 "Resolve secondary contacts with a second impulse and carry on (default: report the first one)");
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_simulate(*o, out, err); }};

@@ -56,7 +56,7 @@ Command add_vehicles_command(CLI::App& parent) {
   auto* body = cmd->add_option("--body-type", o->body_type, "Only this body type (4S, 2S, 2C, 3H, 5H, SW, PU, VN, MP)");
   cmd->add_option("--units", o->units, "Display units (default: us)")->check(CLI::IsMember({"us", "si"}));
   add_vehicles_option(*cmd, o->vehicles);
-  cmd->add_flag("--json", o->json, "Write SI JSON instead of the table");
+  add_json_flag(*cmd, o->json);
   cmd->add_flag("--inertia-accuracy", o->inertia_accuracy,
                 "Instead of a listing: the error of yaw_inertia = \"estimate\" (MacInnis et al.) against the table's "
                 "measured yaw inertias, and refitted estimates (docs/validation.md)")
