@@ -10,6 +10,21 @@
 // defaults), both timed in the calibration of this run; `rhs` is the RHS evaluations per
 // trajectory; `err_m` the rest-position error against the reference. The RK4 runs record no path
 // samples; BM_Cvode_SpinOutToRest_NoSamples shows what the 0.01 s samples cost CVODE.
+//
+// The IPTM 2018 test 3 event (scenarios/iptm-2018-test3.toml, issue 14), from the impulse model's
+// post-impact states of the bundled scenario:
+//   - BM_Cvode_IptmChevyLockedToRest: the Chevy with all four wheels locked (issue 14's goal
+//     <= 30 us);
+//   - BM_Cvode_IptmChevyBundledToRest: the Chevy with the bundled wheels (free, right rear locked);
+//   - BM_Cvode_IptmBothToRest: the Chevy and the Buick with the bundled wheels, the trajectories
+//     of one event evaluation;
+//   - BM_SimulateEvent_Iptm: one whole event evaluation (sim::simulate_event: the impulse stage,
+//     both trajectories, the secondary-contact check), issue 14's goal <= 150 us.
+// Each prints, from the calibration of this run: `rhs` and `steps` per run; `x_rhs`, its median
+// time over (RHS evaluations x the median time of one RHS evaluation of the same model), the limit
+// issue 14 measures CVODE against; `err_m` and `err_deg`, the rest pose's distance from the same
+// case run at rtol = atol = 1e-10 (issue 14: within 0.01 ft = 3.05 mm and 0.1 deg).
+// BM_SimulateEvent_Iptm's `x_trajectories` is its median over that of BM_Cvode_IptmBothToRest.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -19,7 +34,11 @@
 #include <numbers>
 #include <vector>
 
+#include "sim/event.h"
+#include "sim/impact_stage.h"
+#include "sim/scenario_trajectory.h"
 #include "sim/trajectory.h"
+#include "tests/support/iptm.h"
 
 namespace {
 
@@ -255,5 +274,171 @@ void BM_TrajectoryRhs(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_TrajectoryRhs);
+
+// --- The IPTM 2018 test 3 event ---
+
+namespace scenario = crashfit::scenario;
+
+struct IptmRun {
+  TrajectoryModel model;
+  TrajectoryState y0;
+};
+
+// The bundled scenario, and each vehicle's model and post-impact state as sim::simulate_event
+// builds them: the pre-impact pose, the impulse model's velocities.
+struct Iptm {
+  scenario::Scenario s;
+  IptmRun chevy, chevy_locked, buick;
+};
+
+const Iptm& iptm() {
+  static const Iptm c = [] {
+    Iptm c;
+    c.s = crashfit::test::iptm_scenario();
+    const sim::ImpactStage st = sim::run_impact_stage(c.s, sim::impact_stage_defaults());
+    auto run_of = [&](const scenario::VehicleDef& v, const sim::BodyState& pre, const sim::BodyImpact& post) {
+      const Vec2 v_B = crashfit::geom::to_B(pre.heading_rad, post.v_W_post_mps);
+      return IptmRun{sim::trajectory_model_of(c.s, v),
+                     sim::initial_state(pre.r_W_m, pre.heading_rad, v_B, post.yaw_rate_post_radps)};
+    };
+    c.chevy = run_of(*st.vehicle_1, st.input.state_1, st.result.body_1);
+    c.buick = run_of(*st.vehicle_2, st.input.state_2, st.result.body_2);
+    c.chevy_locked = c.chevy;
+    for (auto& w : c.chevy_locked.model.wheel_params) w = {.mode = crashfit::tire::WheelMode::Locked};
+    return c;
+  }();
+  return c;
+}
+
+TrajectoryModel at_tolerance(TrajectoryModel m, double tol) {
+  m.def.rtol = tol;
+  m.def.atol = tol;
+  return m;
+}
+
+// The median time of one RHS evaluation of a model at its initial state, ns (batches of 1000).
+double rhs_ns(const IptmRun& r) {
+  const sim::WheelMu mu = sim::wheel_mu(r.model, r.y0);
+  TrajectoryState y = r.y0;
+  return 1e3 * median_us(
+                   [&] {
+                     for (int i = 0; i < 1000; ++i) {
+                       benchmark::DoNotOptimize(y);
+                       TrajectoryState d = sim::trajectory_rhs(r.model, mu, y);
+                       benchmark::DoNotOptimize(d);
+                     }
+                   },
+                   101) /
+         1000.0;
+}
+
+struct IptmFigures {
+  long rhs = 0, steps = 0;
+  double us = 0.0, rhs_ns = 0.0, x_rhs = 0.0, err_m = 0.0, err_deg = 0.0;
+};
+
+// One or two runs to rest: their work, their median time, the limit and the rest-pose errors
+// against rtol = atol = 1e-10.
+IptmFigures figures(const char* name, std::initializer_list<const IptmRun*> runs) {
+  IptmFigures f;
+  double limit_us = 0.0;
+  for (const IptmRun* r : runs) {
+    const TrajectoryResult a = sim::simulate_trajectory(r->model, r->y0);
+    const TrajectoryResult ref = sim::simulate_trajectory(at_tolerance(r->model, 1e-10), r->y0);
+    f.rhs += a.rhs_evaluations;
+    f.steps += a.steps;
+    f.err_m = std::max(f.err_m, (a.rest_position_W_m - ref.rest_position_W_m).norm());
+    f.err_deg = std::max(f.err_deg, std::abs(a.rest_heading_rad - ref.rest_heading_rad) / kDeg);
+    const double ns = rhs_ns(*r);
+    f.rhs_ns = std::max(f.rhs_ns, ns);
+    limit_us += 1e-3 * ns * static_cast<double>(a.rhs_evaluations);
+  }
+  f.us = median_us(
+      [&] {
+        for (const IptmRun* r : runs) benchmark::DoNotOptimize(sim::simulate_trajectory(r->model, r->y0));
+      },
+      201);
+  f.x_rhs = f.us / limit_us;
+  std::printf("calibration: %s: median %.1f us, %ld steps, %ld RHS; RHS %.1f ns, RHS x evaluations %.1f us "
+              "(%.2f x); rest pose against rtol = atol = 1e-10: %.2e m, %.2e deg\n",
+              name, f.us, f.steps, f.rhs, f.rhs_ns, limit_us, f.x_rhs, f.err_m, f.err_deg);
+  return f;
+}
+
+struct IptmCalibration {
+  IptmFigures locked, bundled, both;
+  double event_us = 0.0, event_err_m = 0.0, event_err_deg = 0.0;
+};
+
+const IptmCalibration& iptm_calibration() {
+  static const IptmCalibration c = [] {
+    const Iptm& e = iptm();
+    IptmCalibration c;
+    c.locked = figures("IPTM Chevy, all locked", {&e.chevy_locked});
+    c.bundled = figures("IPTM Chevy, bundled wheels", {&e.chevy});
+    c.both = figures("IPTM Chevy and Buick, bundled wheels", {&e.chevy, &e.buick});
+    const sim::EventResult ev = sim::simulate_event(e.s);
+    scenario::Scenario tight = e.s;
+    tight.trajectory.rtol = 1e-10;
+    tight.trajectory.atol = 1e-10;
+    const sim::EventResult ref = sim::simulate_event(tight);
+    for (std::size_t k = 0; k < ev.vehicles.size(); ++k) {
+      const TrajectoryResult &a = ev.vehicles[k].trajectory, &b = ref.vehicles[k].trajectory;
+      c.event_err_m = std::max(c.event_err_m, (a.rest_position_W_m - b.rest_position_W_m).norm());
+      c.event_err_deg = std::max(c.event_err_deg, std::abs(a.rest_heading_rad - b.rest_heading_rad) / kDeg);
+    }
+    c.event_us = median_us([&] { benchmark::DoNotOptimize(sim::simulate_event(e.s)); }, 201);
+    std::printf("calibration: IPTM event (simulate_event): median %.1f us = %.2f x its two trajectories; rest "
+                "poses against rtol = atol = 1e-10: %.2e m, %.2e deg\n",
+                c.event_us, c.event_us / c.both.us, c.event_err_m, c.event_err_deg);
+    return c;
+  }();
+  return c;
+}
+
+void put(benchmark::State& state, const IptmFigures& f) {
+  state.counters["rhs"] = static_cast<double>(f.rhs);
+  state.counters["steps"] = static_cast<double>(f.steps);
+  state.counters["x_rhs"] = f.x_rhs;
+  state.counters["err_m"] = f.err_m;
+  state.counters["err_deg"] = f.err_deg;
+}
+
+void BM_Cvode_IptmChevyLockedToRest(benchmark::State& state) {
+  const IptmCalibration& c = iptm_calibration();
+  const IptmRun& r = iptm().chevy_locked;
+  cvode_to_rest(state, r.model, r.y0);
+  put(state, c.locked);
+}
+BENCHMARK(BM_Cvode_IptmChevyLockedToRest)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+void BM_Cvode_IptmChevyBundledToRest(benchmark::State& state) {
+  const IptmCalibration& c = iptm_calibration();
+  const IptmRun& r = iptm().chevy;
+  cvode_to_rest(state, r.model, r.y0);
+  put(state, c.bundled);
+}
+BENCHMARK(BM_Cvode_IptmChevyBundledToRest)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+void BM_Cvode_IptmBothToRest(benchmark::State& state) {
+  const IptmCalibration& c = iptm_calibration();
+  const Iptm& e = iptm();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(sim::simulate_trajectory(e.chevy.model, e.chevy.y0));
+    benchmark::DoNotOptimize(sim::simulate_trajectory(e.buick.model, e.buick.y0));
+  }
+  put(state, c.both);
+}
+BENCHMARK(BM_Cvode_IptmBothToRest)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+void BM_SimulateEvent_Iptm(benchmark::State& state) {
+  const IptmCalibration& c = iptm_calibration();
+  const Iptm& e = iptm();
+  for (auto _ : state) benchmark::DoNotOptimize(sim::simulate_event(e.s));
+  state.counters["x_trajectories"] = c.event_us / c.both.us;
+  state.counters["err_m"] = c.event_err_m;
+  state.counters["err_deg"] = c.event_err_deg;
+}
+BENCHMARK(BM_SimulateEvent_Iptm)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
