@@ -12,6 +12,7 @@
 #include <new>
 #include <limits>
 #include <numbers>
+#include <thread>
 #include <vector>
 
 #include "geom/polygon.h"
@@ -77,6 +78,7 @@ TEST(TrajectoryDefaults, InClassValuesAreTheDocumentedDefaults) {
   expect_default(in_class.method, fn.method, TrajectoryMethod::Adams, "method");
   expect_default(in_class.max_order, fn.max_order, 0, "max_order");
   expect_default(in_class.record_steps, fn.record_steps, false, "record_steps");
+  expect_default(in_class.record_path, fn.record_path, true, "record_path");
   expect_default(in_class.load_transfer, fn.load_transfer, vehicle::LoadTransfer::Static, "load_transfer");
   expect_default(in_class.load_transfer_tolerance, fn.load_transfer_tolerance, 1e-9, "load_transfer_tolerance");
   expect_default(in_class.load_transfer_max_iterations, fn.load_transfer_max_iterations, 30,
@@ -504,6 +506,93 @@ TEST(Trajectory, BdfAgreesWithAdams) {
               b.rhs_evaluations);
   EXPECT_LT(pos, 1e-4);                                                // measured 2.2e-5 m
   EXPECT_NEAR(a.rest_heading_rad, b.rest_heading_rad, 0.01 * kDeg);  // measured 6.2e-5 deg
+}
+
+// Each thread keeps its CVODE objects from run to run (CVodeReInit instead of new objects). A run
+// after any other run on the same thread (another method, order, tolerance, zone count, a failure,
+// a run without samples) gives bit for bit the result of the same run on a thread of its own.
+TEST(Trajectory, ReusedSessionGivesTheSameResult) {
+  std::vector<std::pair<TrajectoryModel, TrajectoryState>> cases;
+  TrajectoryModel m = car(0.75, WheelMode::Locked);
+  m.wheel_params = mixed_wheels();
+  cases.emplace_back(m, spin_out());
+  TrajectoryModel bdf = m;
+  bdf.def.method = TrajectoryMethod::Bdf;
+  cases.emplace_back(bdf, spin_out());
+  TrajectoryModel zones = car(0.75, WheelMode::Locked);
+  zones.road.zones.push_back({"gravel", {Vec2(8, -50), Vec2(11, -50), Vec2(11, 50), Vec2(8, 50)}, 0.5});
+  cases.emplace_back(zones, initial_state(Vec2::Zero(), 0.0, Vec2(20.0, 0.0), 0.0));
+  TrajectoryModel failing = m;
+  failing.def.max_steps = 1;
+  cases.emplace_back(failing, spin_out());
+  TrajectoryModel order = m;
+  order.def.max_order = 3;
+  order.def.rtol = order.def.atol = 1e-6;
+  cases.emplace_back(order, spin_out());
+  TrajectoryModel no_path = m;
+  no_path.def.record_path = false;
+  cases.emplace_back(no_path, spin_out());
+  cases.emplace_back(chevy(all(WheelMode::Locked)), chevy_post_impact());
+
+  // Each case alone on a new thread (new objects).
+  std::vector<TrajectoryResult> alone(cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    std::thread([&, i] { alone[i] = simulate_trajectory(cases[i].first, cases[i].second); }).join();
+  }
+  // All cases one after the other on this thread, twice, so that each follows every other kind.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const TrajectoryResult r = simulate_trajectory(cases[i].first, cases[i].second);
+      const TrajectoryResult& a = alone[i];
+      SCOPED_TRACE("case " + std::to_string(i) + ", pass " + std::to_string(pass));
+      EXPECT_EQ(r.status, a.status);
+      EXPECT_EQ(r.cvode_flag, a.cvode_flag);
+      EXPECT_EQ(r.message, a.message);
+      EXPECT_EQ(r.steps, a.steps);
+      EXPECT_EQ(r.rhs_evaluations, a.rhs_evaluations);
+      EXPECT_EQ(r.solver_restarts, a.solver_restarts);
+      EXPECT_EQ(r.rest_position_W_m, a.rest_position_W_m);
+      EXPECT_EQ(r.rest_heading_rad, a.rest_heading_rad);
+      EXPECT_EQ(r.time_to_rest_s, a.time_to_rest_s);
+      EXPECT_EQ(r.path_length_m, a.path_length_m);
+      ASSERT_EQ(r.path.size(), a.path.size());
+      for (std::size_t k = 0; k < r.path.size(); ++k) {
+        EXPECT_EQ(r.path[k].r_W_m, a.path[k].r_W_m);
+        EXPECT_EQ(r.path[k].heading_rad, a.path[k].heading_rad);
+      }
+    }
+  }
+  EXPECT_EQ(alone[3].status, TrajectoryStatus::SolverFailure);  // the failing case fails
+}
+
+// Without the path (record_path = false) a run takes no samples, ends where the run with samples
+// ends (bit for bit: the samples do not steer the steps), and after the first run on a thread
+// allocates nothing: no C++ allocation (the counter sees operator new; SUNDIALS's own malloc'd
+// objects are made on the thread's first run and kept).
+TEST(Trajectory, RunWithoutPathAllocatesNothing) {
+  TrajectoryModel m = car(0.75, WheelMode::Locked);
+  m.wheel_params = mixed_wheels();
+  const TrajectoryResult with_path = simulate_trajectory(m, spin_out());
+  m.def.record_path = false;
+  const TrajectoryResult first = simulate_trajectory(m, spin_out());
+  const long before = test::allocations();
+  const TrajectoryResult r = simulate_trajectory(m, spin_out());
+  const long after = test::allocations();
+  EXPECT_EQ(after - before, 0) << "allocations in one run without the path";  // measured 0
+  ASSERT_EQ(r.status, TrajectoryStatus::AtRest);
+  EXPECT_TRUE(r.path.empty());
+  EXPECT_EQ(r.rest_position_W_m, with_path.rest_position_W_m);
+  EXPECT_EQ(r.rest_heading_rad, with_path.rest_heading_rad);
+  EXPECT_EQ(r.steps, with_path.steps);
+  EXPECT_EQ(r.end.t_s, with_path.end.t_s);
+  EXPECT_EQ(first.rest_position_W_m, r.rest_position_W_m);
+  // The same with friction zones (their buffers are kept too).
+  m.road.zones.push_back({"gravel", {Vec2(8, -50), Vec2(11, -50), Vec2(11, 50), Vec2(8, 50)}, 0.5});
+  simulate_trajectory(m, spin_out());
+  const long before_zones = test::allocations();
+  const TrajectoryResult rz = simulate_trajectory(m, spin_out());
+  EXPECT_EQ(test::allocations() - before_zones, 0) << "allocations in one run with a zone";  // measured 0
+  EXPECT_EQ(rz.status, TrajectoryStatus::AtRest);
 }
 
 }  // namespace

@@ -13,7 +13,9 @@ void keep_error(int error_code, const char* /*module*/, const char* function, ch
 
 }  // namespace
 
-CvodeSession::~CvodeSession() {
+CvodeSession::~CvodeSession() { release(); }
+
+void CvodeSession::release() {
   if (mem) CVodeFree(&mem);
   if (NLS) SUNNonlinSolFree(NLS);
   if (LS) SUNLinSolFree(LS);
@@ -21,6 +23,13 @@ CvodeSession::~CvodeSession() {
   if (y_out) N_VDestroy(y_out);
   if (y) N_VDestroy(y);
   if (ctx) SUNContext_Free(&ctx);
+  mem = nullptr;
+  NLS = nullptr;
+  LS = nullptr;
+  A = nullptr;
+  y_out = nullptr;
+  y = nullptr;
+  ctx = nullptr;
 }
 
 int CvodeSession::capture_errors() { return CVodeSetErrHandlerFn(mem, keep_error, this); }

@@ -1,6 +1,8 @@
 #pragma once
-// One CVODE run's SUNDIALS objects, owned together and freed in reverse order of creation, with
-// CVODE's own error message kept for the caller's status. Shared by the trajectory to rest
+// The SUNDIALS objects of a CVODE run, owned together and freed in reverse order of creation, with
+// CVODE's own error message kept for the caller's status. The trajectory to rest keeps one per
+// thread from run to run (re-initialised with CVodeReInit); the finite-duration impact makes one
+// per run. Shared by the trajectory to rest
 // (sim/src/trajectory.cpp) and the finite-duration impact (sim/src/finite_impact.cpp); internal to sim/.
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -29,6 +31,9 @@ struct CvodeSession {
   CvodeSession(const CvodeSession&) = delete;
   CvodeSession& operator=(const CvodeSession&) = delete;
   ~CvodeSession();
+
+  // Frees every object (in reverse order of creation) and leaves the session empty, as made.
+  void release();
 
   // Routes CVODE's error messages into error_message instead of stderr. Needs mem; returns
   // CVodeSetErrHandlerFn's flag.

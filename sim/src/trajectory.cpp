@@ -284,6 +284,33 @@ const char* status_name(TrajectoryStatus s) {
 
 namespace {
 
+// The CVODE objects of one thread, kept from one trajectory to the next: a run re-initialises them
+// (CVodeReInit) and sets every option it uses again, instead of creating and freeing the SUNDIALS
+// context, the CVODE memory, its ~20 vectors and the nonlinear or linear solver for every
+// trajectory. A run of the other method (Adams or BDF) or a failed run starts from new objects. The
+// zone and root buffers are kept too, so that a run after the first on a thread allocates nothing
+// of its own (TrajectoryDef::record_path = false). A fresh CVodeInit and CVodeReInit start the same
+// way (step counters, order 1, the initial step from CVODE's own estimate, the first root check),
+// so the results are the same bit for bit (`Trajectory.ReusedSessionGivesTheSameResult`).
+struct TrajectorySession {
+  CvodeSession cv;
+  TrajectoryMethod method = TrajectoryMethod::Adams;  // of cv.mem
+  int root_count = 0;                                 // given to CVodeRootInit; 0 = not yet
+  std::vector<std::uint8_t> inside;
+  std::vector<int> roots_found;
+  std::vector<int> root_direction;
+
+  void reset() {
+    cv.release();
+    root_count = 0;
+  }
+};
+
+TrajectorySession& thread_session() {
+  thread_local TrajectorySession session;
+  return session;
+}
+
 // One run of simulate_trajectory, in named steps: start (the path's first sample, or rest at once),
 // set up the zones and CVODE, integrate step by step (output samples, zone crossings, rest), and
 // finish (the end sample and the totals) or fail (a CVODE flag). It holds CVODE's user data, so it
@@ -295,24 +322,34 @@ struct Simulation {
   const double s0;  // the initial path length
   TrajectoryResult r;
   Integration run;
+  TrajectorySession& session;
+  CvodeSession& cv;
   // inside[w·n + z]: wheel w is in zone z. From point-in-polygon at the start, then switched by the
   // direction of each boundary root (the signed distance falls through 0 on entry).
-  std::vector<std::uint8_t> inside;
+  std::vector<std::uint8_t>& inside;
   int root_count = 1;
-  std::vector<int> roots_found;
+  std::vector<int>& roots_found;
   long steps_before_restart = 0;  // CVodeReInit resets CVODE's counters
   long next_output = 1;           // the index of the next output sample, at next_output·Δt
-  CvodeSession cv;
 
-  Simulation(const TrajectoryModel& m, const TrajectoryState& y0)
-      : model(m), def(m.def), initial(y0), s0(y0[kStatePath]) {}
+  Simulation(const TrajectoryModel& m, const TrajectoryState& y0, TrajectorySession& ts)
+      : model(m),
+        def(m.def),
+        initial(y0),
+        s0(y0[kStatePath]),
+        session(ts),
+        cv(ts.cv),
+        inside(ts.inside),
+        roots_found(ts.roots_found) {}
 
   // The end of the run: its sample replaces an output sample at the same time.
   void finish(TrajectoryStatus status, const PathSample& end) {
     r.status = status;
     r.end = end;
-    if (!r.path.empty() && r.path.back().t_s == end.t_s) r.path.pop_back();  // the end replaces it
-    r.path.push_back(end);
+    if (def.record_path) {
+      if (!r.path.empty() && r.path.back().t_s == end.t_s) r.path.pop_back();  // the end replaces it
+      r.path.push_back(end);
+    }
     r.time_to_rest_s = end.t_s;
     r.rest_position_W_m = end.r_W_m;
     r.rest_heading_rad = end.heading_rad;
@@ -341,15 +378,18 @@ struct Simulation {
     r.cvode_flag_name = cvode_flag_name(flag);
     r.message = cv.error_message.empty() ? "CVODE failed" : cv.error_message;
     count_work();
-    const PathSample last = y.allFinite() ? sample_of(t, y, s0) : r.path.back();
+    const PathSample last = y.allFinite() ? sample_of(t, y, s0) : (r.path.empty() ? r.end : r.path.back());
     finish(TrajectoryStatus::SolverFailure, last);
+    session.reset();  // the next run starts from new objects, whatever state this one left
   }
 
   // The first sample; true when the vehicle is at rest already (and the run has finished).
   bool start() {
-    // A few seconds of samples; longer runs grow the vector as usual.
-    r.path.reserve(static_cast<std::size_t>(std::min(def.t_max_s / def.output_interval_s, 1022.0)) + 2);
-    r.path.push_back(sample_of(0.0, initial, s0));
+    if (def.record_path) {
+      // A few seconds of samples; longer runs grow the vector as usual.
+      r.path.reserve(static_cast<std::size_t>(std::min(def.t_max_s / def.output_interval_s, 1022.0)) + 2);
+      r.path.push_back(sample_of(0.0, initial, s0));
+    }
     if (rest_function(def, initial) > 0.0) return false;
     finish(TrajectoryStatus::AtRest, at_rest(0.0, initial));
     return true;
@@ -384,8 +424,11 @@ struct Simulation {
     }
   }
 
-  // The SUNDIALS objects and CVODE's settings; CV_SUCCESS or the flag that failed.
-  int set_up_cvode() {
+  // The SUNDIALS objects, made on the thread's first run (or after a failure or a change of method):
+  // the context, the state vector with the fast operations, the CVODE memory with the rhs, the
+  // error handler and the nonlinear (Adams) or linear (BDF) solver. CV_SUCCESS or the flag that
+  // failed.
+  int create_cvode() {
     if (SUNContext_Create(nullptr, &cv.ctx) != 0) return CV_MEM_FAIL;
     cv.y = N_VNew_Serial(kTrajectoryStateSize, cv.ctx);
     if (!cv.y) return CV_MEM_FAIL;
@@ -394,10 +437,9 @@ struct Simulation {
     const bool adams = def.method == TrajectoryMethod::Adams;
     cv.mem = CVodeCreate(adams ? CV_ADAMS : CV_BDF, cv.ctx);
     if (!cv.mem) return CV_MEM_FAIL;
+    session.method = def.method;
     int flag = cv.capture_errors();
     if (flag == CV_SUCCESS) flag = CVodeInit(cv.mem, rhs_callback, 0.0, cv.y);
-    if (flag == CV_SUCCESS) flag = CVodeSetUserData(cv.mem, &run);
-    if (flag == CV_SUCCESS) flag = CVodeSStolerances(cv.mem, def.rtol, def.atol);
     if (flag == CV_SUCCESS) {
       if (adams) {
         // Functional (fixed-point) iteration: no Jacobian for a non-stiff problem.
@@ -410,23 +452,51 @@ struct Simulation {
         flag = cv.LS ? CVodeSetLinearSolver(cv.mem, cv.LS, cv.A) : CV_MEM_FAIL;
       }
     }
-    if (flag == CV_SUCCESS && def.max_order > 0) flag = CVodeSetMaxOrd(cv.mem, def.max_order);
-    if (flag == CV_SUCCESS) flag = CVodeSetStopTime(cv.mem, def.t_max_s);
-    // The step limit is there for the zone-boundary roots only (see TrajectoryDef::max_step_s).
-    if (flag == CV_SUCCESS && def.max_step_s > 0.0 && run.zone_count > 0) flag = CVodeSetMaxStep(cv.mem, def.max_step_s);
-    if (flag == CV_SUCCESS) flag = CVodeRootInit(cv.mem, root_count, root_callback);
-    std::vector<int> root_direction(static_cast<std::size_t>(root_count), 0);  // zones: both ways
-    root_direction[0] = -1;  // rest: only as |v| and |ω| fall below their thresholds
-    if (flag == CV_SUCCESS) flag = CVodeSetRootDirection(cv.mem, root_direction.data());
     if (flag == CV_SUCCESS) flag = CVodeSetNoInactiveRootWarn(cv.mem);
     if (flag != CV_SUCCESS) return flag;
     cv.y_out = N_VClone(cv.y);
     return cv.y_out ? CV_SUCCESS : CV_MEM_FAIL;
   }
 
+  // CVODE ready for this run: the thread's objects re-initialised at the initial state (or new
+  // ones), and every option this run depends on set again, since the previous run may have set
+  // another value. CV_SUCCESS or the flag that failed; after a failure the objects are dropped.
+  int set_up_cvode() {
+    if (cv.mem && session.method != def.method) session.reset();
+    cv.error_message.clear();
+    int flag = CV_SUCCESS;
+    if (!cv.mem) {
+      flag = create_cvode();
+    } else {
+      as_state(cv.y) = run.to_start(initial);
+      flag = CVodeReInit(cv.mem, 0.0, cv.y);
+    }
+    const bool adams = def.method == TrajectoryMethod::Adams;
+    if (flag == CV_SUCCESS) flag = CVodeSetUserData(cv.mem, &run);
+    if (flag == CV_SUCCESS) flag = CVodeSStolerances(cv.mem, def.rtol, def.atol);
+    // 0: CVODE's own maximum order, 12 for Adams and 5 for BDF (the orders its memory was made for).
+    if (flag == CV_SUCCESS) flag = CVodeSetMaxOrd(cv.mem, def.max_order > 0 ? def.max_order : (adams ? 12 : 5));
+    if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(cv.mem, 0);  // CVODE's default; integrate() may lower it
+    if (flag == CV_SUCCESS) flag = CVodeSetStopTime(cv.mem, def.t_max_s);
+    // The step limit is there for the zone-boundary roots only (see TrajectoryDef::max_step_s);
+    // 0 is no limit.
+    const bool limit_step = def.max_step_s > 0.0 && run.zone_count > 0;
+    if (flag == CV_SUCCESS) flag = CVodeSetMaxStep(cv.mem, limit_step ? def.max_step_s : 0.0);
+    if (flag == CV_SUCCESS && session.root_count != root_count) {
+      flag = CVodeRootInit(cv.mem, root_count, root_callback);
+      if (flag == CV_SUCCESS) session.root_count = root_count;
+    }
+    session.root_direction.assign(static_cast<std::size_t>(root_count), 0);  // zones: both ways
+    session.root_direction[0] = -1;  // rest: only as |v| and |ω| fall below their thresholds
+    if (flag == CV_SUCCESS) flag = CVodeSetRootDirection(cv.mem, session.root_direction.data());
+    if (flag != CV_SUCCESS) session.reset();
+    return flag;
+  }
+
   // The output samples of the times reached so far: CVODE's own interpolant (CVodeGetDky, valid
   // over the last step [t_n − h, t_n], which covers everything since the previous return).
   void samples_up_to(double t_reached) {
+    if (!def.record_path) return;
     for (;; ++next_output) {
       const double t_k = static_cast<double>(next_output) * def.output_interval_s;
       if (t_k > t_reached || t_k > def.t_max_s) break;
@@ -496,7 +566,7 @@ struct Simulation {
 }  // namespace
 
 TrajectoryResult simulate_trajectory(const TrajectoryModel& model, const TrajectoryState& initial) {
-  Simulation sim(model, initial);
+  Simulation sim(model, initial, thread_session());
   TrajectoryResult& r = sim.r;
   r.end = sample_of(0.0, initial.allFinite() ? initial : TrajectoryState::Zero(), sim.s0);
   r.message = invalid_reason(model, initial);

@@ -97,6 +97,7 @@ struct TrajectoryDef {
   TrajectoryMethod method = TrajectoryMethod::Adams;
   int max_order = 0;  // CVODE's maximum order; 0 = CVODE's own (12 for Adams, 5 for BDF)
   bool record_steps = false;
+  bool record_path = true;
   vehicle::LoadTransfer load_transfer = vehicle::LoadTransfer::Static;
   double load_transfer_tolerance = 1e-9;
   int load_transfer_max_iterations = 30;
@@ -136,6 +137,10 @@ struct TrajectoryDef {
 //   method = Adams (see TrajectoryMethod); max_order = 0 (CVODE's own);
 //   record_steps = false: TrajectoryResult::step_samples stays empty unless asked for (it holds
 //     the state at every internal step, for checking the integrator, not for reports);
+//   record_path = true: the output samples (TrajectoryResult::path) for pictures, the secondary
+//     contacts and the targets on the path. A caller that needs only the end (a rest pose) sets
+//     it false: the run then takes no samples, and after the first run on a thread it allocates
+//     nothing. The steps, and so the end, do not depend on it;
 //   load_transfer = Static (the CG height is often unknown; QuasiStatic needs it);
 //   load_transfer_tolerance = 1e-9 (dimensionless, of m·g) and load_transfer_max_iterations = 30:
 //     the quasi-static loads are the fixed point of loads -> tire forces -> CG acceleration ->
@@ -228,7 +233,8 @@ struct TrajectoryResult {
   std::string cvode_flag_name;
   std::string message;
   // Samples at t = 0, Δt, 2Δt, ... (Δt = def.output_interval_s) up to the end, and one at the
-  // end itself (rest, time limit or failure) unless it falls on an output time.
+  // end itself (rest, time limit or failure) unless it falls on an output time. Empty when
+  // def.record_path is false.
   std::vector<PathSample> path;
   // With def.record_steps: the state at the end of every internal CVODE step and at every root
   // (zone crossing, rest), in time order. Empty otherwise.
@@ -250,7 +256,9 @@ struct TrajectoryResult {
 
 // Integrates from `initial` (a state with path length 0, e.g. from initial_state()) to rest, the
 // time limit or a solver failure. Never throws for a numerical failure and never returns NaN: a
-// failure is a status, with the last finite state in `end`.
+// failure is a status, with the last finite state in `end`. Each thread keeps its CVODE objects
+// from one run to the next (re-initialised, with the same results as new ones), so runs on
+// different threads are independent and a run's result does not depend on the runs before it.
 TrajectoryResult simulate_trajectory(const TrajectoryModel& model, const TrajectoryState& initial);
 
 }  // namespace crashfit::sim
