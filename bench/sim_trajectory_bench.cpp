@@ -214,10 +214,11 @@ void BM_Cvode_SpinOutToRest(benchmark::State& state) {
 }
 BENCHMARK(BM_Cvode_SpinOutToRest)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
-// The same without path samples (one output at t_max): the cost of the 0.01 s samples.
+// The same without path samples (TrajectoryDef::record_path = false): the cost of the 0.01 s
+// samples.
 void BM_Cvode_SpinOutToRest_NoSamples(benchmark::State& state) {
   TrajectoryModel m = spin_model();
-  m.def.output_interval_s = m.def.t_max_s;
+  m.def.record_path = false;
   const TrajectoryState y0 = spin_state();
   state.counters["rhs"] = static_cast<double>(cvode_to_rest(state, m, y0));
 }
@@ -334,8 +335,13 @@ double rhs_ns(const IptmRun& r) {
 
 struct IptmFigures {
   long rhs = 0, steps = 0;
-  double us = 0.0, rhs_ns = 0.0, x_rhs = 0.0, err_m = 0.0, err_deg = 0.0;
+  double us = 0.0, no_path_us = 0.0, rhs_ns = 0.0, x_rhs = 0.0, err_m = 0.0, err_deg = 0.0;
 };
+
+TrajectoryModel without_path(TrajectoryModel m) {
+  m.def.record_path = false;
+  return m;
+}
 
 // One or two runs to rest: their work, their median time, the limit and the rest-pose errors
 // against rtol = atol = 1e-10.
@@ -358,10 +364,20 @@ IptmFigures figures(const char* name, std::initializer_list<const IptmRun*> runs
         for (const IptmRun* r : runs) benchmark::DoNotOptimize(sim::simulate_trajectory(r->model, r->y0));
       },
       201);
+  std::vector<TrajectoryModel> bare;
+  for (const IptmRun* r : runs) bare.push_back(without_path(r->model));
+  f.no_path_us = median_us(
+      [&] {
+        std::size_t i = 0;
+        for (const IptmRun* r : runs) benchmark::DoNotOptimize(sim::simulate_trajectory(bare[i++], r->y0));
+      },
+      201);
   f.x_rhs = f.us / limit_us;
-  std::printf("calibration: %s: median %.1f us, %ld steps, %ld RHS; RHS %.1f ns, RHS x evaluations %.1f us "
-              "(%.2f x); rest pose against rtol = atol = 1e-10: %.2e m, %.2e deg\n",
-              name, f.us, f.steps, f.rhs, f.rhs_ns, limit_us, f.x_rhs, f.err_m, f.err_deg);
+  std::printf("calibration: %s: median %.1f us (%.1f us without the path), %ld steps, %ld RHS; RHS %.1f ns, RHS x "
+              "evaluations %.1f us (%.2f x; %.2f x without the path); rest pose against rtol = atol = 1e-10: "
+              "%.2e m, %.2e deg\n",
+              name, f.us, f.no_path_us, f.steps, f.rhs, f.rhs_ns, limit_us, f.x_rhs, f.no_path_us / limit_us, f.err_m,
+              f.err_deg);
   return f;
 }
 
