@@ -77,7 +77,11 @@ enum class TrajectoryMethod {
   // ε, below the rest threshold where the run stops, and the turning of the slip direction,
   // |v_patch|/(μ·g), which the solution itself has to resolve. On three spin-outs at the default
   // tolerances Adams took 10-25 % fewer RHS evaluations and 15-35 % fewer steps than BDF, with no
-  // Jacobian or linear solve per step, at similar accuracy.
+  // Jacobian or linear solve per step, at similar accuracy. The exception is a wheel that stops
+  // sliding while the body still turns about it: its patch speed stays below ε and the problem is
+  // stiff there. The IPTM Chevy with all wheels locked pivots so for 0.35 s of its 0.93 s, and
+  // BDF takes 273 steps against Adams' 483 (but Adams is faster on the bundled wheels, the Buick
+  // and the spin-outs; docs/performance.md, "Trajectory").
   Adams,
   // Variable-order BDF (orders 1-5), Newton iteration with a dense 7x7 linear solver and a
   // difference-quotient Jacobian. For stiff settings (a very small tire slip-speed scale).
