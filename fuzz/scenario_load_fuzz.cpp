@@ -26,7 +26,7 @@ void require(bool ok, const char* what) {
   std::fprintf(stderr, "contract broken: %s\n", what);
   std::abort();
 }
-bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+using crashfit::geom::finite;
 
 // What the correction stage reads from a loaded scenario must be finite and physical.
 void check_loaded(const crashfit::scenario::Scenario& s) {

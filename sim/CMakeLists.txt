@@ -8,3 +8,4 @@ target_include_directories(crashfit_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(crashfit_sim PUBLIC crashfit_edr crashfit_vehicle crashfit_tire crashfit_geom)
 target_link_libraries(crashfit_sim PRIVATE box2d::box2d)
 target_link_libraries(crashfit_sim PRIVATE SUNDIALS::cvode)
+set_target_properties(crashfit_sim PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)

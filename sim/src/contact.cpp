@@ -25,7 +25,7 @@ using Polygon = std::vector<Vec2>;  // a convex polygon's vertices, in the Outli
 using geom::cross;
 using geom::point_segment_distance;
 
-bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+using geom::finite;
 
 std::size_t next(const Polygon& p, std::size_t i) { return i + 1 < p.size() ? i + 1 : 0; }
 

@@ -26,8 +26,7 @@ using State = Eigen::Matrix<double, kStateSize, 1>;
 // samples would take gigabytes.
 constexpr double kMaxSamples = 1e7;
 
-bool finite(double x) { return std::isfinite(x); }
-bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+using geom::finite;
 
 using geom::cross;
 using geom::to_B;
@@ -123,14 +122,14 @@ struct Run {
   long rhs_evaluations = 0;
 };
 
-Eigen::Map<State> as_state(N_Vector v) { return Eigen::Map<State>(N_VGetArrayPointer(v)); }
+Eigen::Map<State> as_pulse_state(N_Vector v) { return Eigen::Map<State>(N_VGetArrayPointer(v)); }
 
-int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
+int pulse_rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   auto* run = static_cast<Run*>(user_data);
   ++run->rhs_evaluations;
-  const State d = rhs(*run->model, t, as_state(y));
+  const State d = rhs(*run->model, t, as_pulse_state(y));
   if (!d.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
-  as_state(ydot) = d;
+  as_pulse_state(ydot) = d;
   return 0;
 }
 
@@ -241,11 +240,11 @@ FiniteImpactResult simulate_finite_impact(const FiniteImpactInput& in, const Fin
   if (SUNContext_Create(nullptr, &cv.ctx) != 0) return fail(CV_MEM_FAIL);
   cv.y = N_VNew_Serial(kStateSize, cv.ctx);
   if (!cv.y) return fail(CV_MEM_FAIL);
-  as_state(cv.y) = y0;
+  as_pulse_state(cv.y) = y0;
   cv.mem = CVodeCreate(CV_ADAMS, cv.ctx);
   if (!cv.mem) return fail(CV_MEM_FAIL);
   int flag = cv.capture_errors();
-  if (flag == CV_SUCCESS) flag = CVodeInit(cv.mem, rhs_callback, 0.0, cv.y);
+  if (flag == CV_SUCCESS) flag = CVodeInit(cv.mem, pulse_rhs_callback, 0.0, cv.y);
   if (flag == CV_SUCCESS) flag = CVodeSetUserData(cv.mem, &run);
   if (flag == CV_SUCCESS) flag = CVodeSStolerances(cv.mem, def.rtol, def.atol);
   if (flag == CV_SUCCESS) {
@@ -272,7 +271,7 @@ FiniteImpactResult simulate_finite_impact(const FiniteImpactInput& in, const Fin
     flag = CVode(cv.mem, t_k, cv.y, &t, CV_NORMAL);
     if (flag < 0) return fail(flag);
     // CVODE returns at t_k (interpolated) or, for the last sample, at its stop time T.
-    r.samples.push_back(sample_of(m, k == n ? T : t, as_state(cv.y)));
+    r.samples.push_back(sample_of(m, k == n ? T : t, as_pulse_state(cv.y)));
   }
   CVodeGetNumSteps(cv.mem, &r.steps);
   r.rhs_evaluations = run.rhs_evaluations;

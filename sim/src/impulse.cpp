@@ -23,8 +23,7 @@ namespace {
 using geom::cross;        // eq. (66)
 using geom::omega_cross;  // eq. (63)
 
-bool finite(double x) { return std::isfinite(x); }
-bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+using geom::finite;
 
 // A kinetic-energy "loss" more negative than this fraction of |P·v_rel,i| is a real gain, not
 // rounding: for e = 1 the exact loss is 0 and the computed one is a few ulp of P·v_rel,i.

@@ -36,8 +36,7 @@ using geom::unrotate;
 
 constexpr double kG = geom::kStandardGravity_mps2;
 
-bool finite(double x) { return std::isfinite(x); }
-bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+using geom::finite;
 
 // The forces for given normal loads (one pass of the load fixed point).
 void forces_for_loads(const TrajectoryModel& model, const WheelMu& mu, TrajectoryForces& f) {

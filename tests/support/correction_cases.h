@@ -61,8 +61,7 @@ inline double k_sq(const BodyParams& b) { return b.yaw_inertia_kgm2 / b.mass_kg;
 using geom::cross;
 using geom::omega_cross;
 
-inline bool finite(double x) { return std::isfinite(x); }
-inline bool finite(const Vec2& v) { return finite(v.x()) && finite(v.y()); }
+using geom::finite;
 inline bool all_finite(const CorrectionResult& r) {
   bool ok = finite(r.R(0, 0)) && finite(r.R(0, 1)) && finite(r.R(1, 0)) && finite(r.R(1, 1)) && finite(r.det_R) &&
             finite(r.distance_to_r0_line_m);

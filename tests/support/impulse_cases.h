@@ -22,8 +22,7 @@ using crashfit::test::kFt, crashfit::test::kIn, crashfit::test::kMph, crashfit::
 inline constexpr double kSlug = 14.593902937;
 using crashfit::test::kPi, crashfit::test::kDeg;
 
-inline bool finite(double x) { return std::isfinite(x); }
-inline bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+using geom::finite;
 inline bool all_finite(const BodyImpact& b) {
   return finite(b.impulse_W_ns) && finite(b.impulse_B_ns) && finite(b.dv_W_mps) && finite(b.dv_B_mps) &&
          finite(b.dyaw_rate_radps) && finite(b.pdof_rad) && finite(b.v_W_post_mps) &&

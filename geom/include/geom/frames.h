@@ -23,6 +23,11 @@ using Mat2 = Eigen::Matrix2d;
 // refused as non-finite rather than silently taken as some number.
 inline constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
 
+// Neither NaN nor ±inf, in every component: how inputs and results are checked.
+inline bool finite(double x) { return std::isfinite(x); }
+inline bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+inline bool finite(const Mat2& m) { return m.allFinite(); }
+
 // Standard gravity, 9.80665 m/s² exactly (CGPM 1901): turns a weight into a mass and gives the
 // static wheel loads.
 inline constexpr double kStandardGravity_mps2 = 9.80665;
