@@ -83,7 +83,7 @@ BENCHMARK(BM_Impulse_GivenRatio);
 BENCHMARK(BM_Impulse_Isotropic);
 
 // The paper's Appendix 2 correction of EDR A.
-void BM_EdrCorrect(benchmark::State& state) {
+crashfit::edr::CorrectionInput appendix2_edr_a() {
   crashfit::edr::CorrectionInput ci;
   ci.body_1 = {2832 * kLbf / kG, 1836.7 * kSlug * kFt * kFt, Vec2(-8.2 * kFt, 1.46 * kFt)};
   ci.body_2 = {3755 * kLbf / kG, 2683.3 * kSlug * kFt * kFt, Vec2(84.56 * kIn, 1.3 * kFt)};
@@ -91,6 +91,12 @@ void BM_EdrCorrect(benchmark::State& state) {
   ci.restitution = 0.15;
   ci.r_BA_m = Vec2(-7.8 * kFt, -1.5 * kFt);
   ci.dv_1A_mps = Vec2(5.09 * kMph, -24.19 * kMph);
+  return ci;
+}
+
+// Everything, the PDOF angles and vehicle 2's frame included: two atan2 and a sin/cos pair.
+void BM_EdrCorrect(benchmark::State& state) {
+  crashfit::edr::CorrectionInput ci = appendix2_edr_a();
   const crashfit::edr::CorrectionDef def = crashfit::edr::correction_defaults();
   for (auto _ : state) {
     benchmark::DoNotOptimize(ci);
@@ -99,6 +105,21 @@ void BM_EdrCorrect(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EdrCorrect);
+
+// The correction as a caller that has vehicle 2's frame asks for it without the PDOF angles (the
+// Monte Carlo's sampled trials): the arithmetic of eqs. (67)-(105), two square roots, no other
+// transcendental function. Issue 14's goal for one EDR (<= 40 ns) is this row.
+void BM_EdrCorrect_NoPdofAngles(benchmark::State& state) {
+  crashfit::edr::CorrectionInput ci = appendix2_edr_a();
+  const crashfit::edr::CorrectionDef def = crashfit::edr::correction_defaults();
+  const geom::Rot rot_2_in_1 = geom::rot(ci.heading_2_in_1_rad);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ci);
+    crashfit::edr::CorrectionResult r = crashfit::edr::correct(ci, def, rot_2_in_1, crashfit::edr::PdofAngles::Skip);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_EdrCorrect_NoPdofAngles);
 
 }  // namespace
 }  // namespace crashfit::sim

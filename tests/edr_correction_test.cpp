@@ -342,4 +342,62 @@ TEST(EdrCorrectionIdentities, NoHeapAllocationInCorrect) {
 }
 
 
+// The form the Monte Carlo calls (vehicle 2's frame given, the PDOF angles skipped or asked) is
+// the full correction bit for bit: every field but the two angles equal, the angles 0 when skipped
+// and equal when asked. Over the random geometries, an EDR on the R0 line, a zero reading and an
+// invalid input.
+TEST(EdrCorrectionIdentities, GivenFrameAndSkippedAnglesAreTheFullCorrection) {
+  Uniform U(20261222);
+  const CorrectionDef def = correction_defaults();
+  std::vector<CorrectionInput> inputs = {edr_A(), edr_D(), appendix2_input(-7.8, -1.5, 0.0, 0.0)};
+  CorrectionInput bad = edr_A();
+  bad.body_1.mass_kg = 0.0;
+  inputs.push_back(bad);
+  for (int i = 0; i < 5000; ++i) inputs.push_back(random_input(U));
+  int corrected = 0;
+  const long before = crashfit::test::allocations();
+  for (const CorrectionInput& in : inputs) {
+    const CorrectionResult full = correct(in, def);
+    const crashfit::geom::Rot rot = crashfit::geom::rot(in.heading_2_in_1_rad);
+    const CorrectionResult asked = correct(in, def, rot, PdofAngles::Compute);
+    const CorrectionResult skipped = correct(in, def, rot, PdofAngles::Skip);
+    for (const CorrectionResult* r : {&asked, &skipped}) {
+      ASSERT_EQ(r->status, full.status);
+      EXPECT_EQ(r->R, full.R);
+      EXPECT_EQ(r->det_R, full.det_R);
+      EXPECT_EQ(r->distance_to_r0_line_m, full.distance_to_r0_line_m);
+      EXPECT_EQ(r->has_r0_line, full.has_r0_line);
+      ASSERT_EQ(r->corrected.has_value(), full.corrected.has_value());
+    }
+    if (!full.corrected) continue;
+    ++corrected;
+    Corrected expected = *full.corrected;
+    const Corrected& a = *asked.corrected;
+    EXPECT_EQ(a.pdof_1_rad, expected.pdof_1_rad);
+    EXPECT_EQ(a.pdof_2_rad, expected.pdof_2_rad);
+    expected.pdof_1_rad = 0.0;
+    expected.pdof_2_rad = 0.0;
+    for (const Corrected* c : {&a, &*skipped.corrected}) {
+      EXPECT_EQ(c->dv_1_mps, expected.dv_1_mps);
+      EXPECT_EQ(c->dv_1_mag_mps, expected.dv_1_mag_mps);
+      EXPECT_EQ(c->domega_1_radps, expected.domega_1_radps);
+      EXPECT_EQ(c->lever_arm_1_m, expected.lever_arm_1_m);
+      EXPECT_EQ(c->gamma_1, expected.gamma_1);
+      EXPECT_EQ(c->dv_2_in_1_mps, expected.dv_2_in_1_mps);
+      EXPECT_EQ(c->dv_2_mps, expected.dv_2_mps);
+      EXPECT_EQ(c->dv_2_mag_mps, expected.dv_2_mag_mps);
+      EXPECT_EQ(c->domega_2_radps, expected.domega_2_radps);
+      EXPECT_EQ(c->lever_arm_2_m, expected.lever_arm_2_m);
+      EXPECT_EQ(c->gamma_2, expected.gamma_2);
+      EXPECT_EQ(c->closing_speed_pdof_mps, expected.closing_speed_pdof_mps);
+      EXPECT_EQ(c->closing_speed_pdof_one_dv_mps, expected.closing_speed_pdof_one_dv_mps);
+      EXPECT_EQ(c->sensitivity, expected.sensitivity);
+    }
+    EXPECT_EQ(skipped.corrected->pdof_1_rad, 0.0);
+    EXPECT_EQ(skipped.corrected->pdof_2_rad, 0.0);
+  }
+  EXPECT_EQ(crashfit::test::allocations() - before, 0);  // measured 0
+  EXPECT_GT(corrected, 4000);  // the Singular and invalid cases aside
+}
+
 }  // namespace

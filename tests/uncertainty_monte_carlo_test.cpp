@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <new>
 #include <numbers>
@@ -569,6 +571,52 @@ TEST(MonteCarlo, DefaultsAreTheInClassValues) {
     EXPECT_EQ(d->correction.singular_det_R, c.singular_det_R);
     EXPECT_EQ(d->correction.warn_det_R, c.warn_det_R);
   }
+}
+
+// A sampled trial's PDOF is the best estimate's b plus the angle from the best estimate's Δv to the
+// trial's, which is eq. (84)'s atan2 of the trial's Δv unwrapped to within 180° of b:
+// b + remainder(atan2(Δv_y, Δv_x) − b, 2π). With a heading spread of ±180° and vehicle 1's impulse
+// centroid ±6 m and ±2 m (across the R0 line, where Δv_CG turns over), so that the PDOF spreads
+// far from b on both sides. Also: the plan's stored EDR key gives rng.h's stream_key.
+TEST(MonteCarlo, SampledPdofIsTheUnwrappedAngle) {
+  scenario::Scenario s = iptm();
+  for (auto& u : s.uncertainty->inputs) {
+    if (u.kind == scenario::UncertainTarget::Heading2In1) {
+      u.lo[0] = -std::numbers::pi;
+      u.hi[0] = std::numbers::pi;
+    }
+    if (u.kind == scenario::UncertainTarget::Centroid1) {  // across the R0 line: Δv_CG turns over
+      u.lo = {-6.0, -2.0};
+      u.hi = {6.0, 2.0};
+    }
+  }
+  const Plan plan = make_plan(s, {scenario::CorridorDef{}, scenario::paper_corridor()}, {}, edr::correction_defaults());
+  for (const EdrPlan& e : plan.edrs) EXPECT_EQ(e.key, edr_key(plan.seed, e.index));
+  EXPECT_EQ(stream_key_of(trial_key(edr_key(plan.seed, 2), 17), 5), stream_key(plan.seed, 2, 17, 5));
+  double max_err = 0.0, lowest = 0.0, highest = 0.0;
+  int ok = 0;
+  for (const RunPlan& run : plan.runs) {
+    ASSERT_EQ(run.best.status, TrialStatus::Ok);
+    const double b = run.best.values[kPdof];
+    for (std::uint64_t t = 0; t < 4000; ++t) {
+      const TrialResult r = run_trial(plan, run, t);
+      if (r.status != TrialStatus::Ok) continue;
+      ++ok;
+      const double p = r.values[kPdof];
+      const double wrapped = b + std::remainder(std::atan2(r.values[kDvY], r.values[kDvX]) - b, 2.0 * std::numbers::pi);
+      max_err = std::max(max_err, std::abs(p - wrapped));
+      lowest = std::min(lowest, p - b);
+      highest = std::max(highest, p - b);
+      EXPECT_LE(std::abs(p - b), std::numbers::pi);
+    }
+  }
+  std::printf("[ measured ] sampled PDOF against the unwrapped atan2: max difference %.2e rad over %d trials; "
+              "spread about the best estimate %.3f to %.3f rad\n",
+              max_err, ok, lowest, highest);
+  EXPECT_GT(ok, 20000);  // measured 31978 of 32000 (the rest on the R0 line)
+  EXPECT_LE(max_err, 1e-14);  // measured 8.9e-16 rad (one ulp of a 4 rad angle)
+  EXPECT_LT(lowest, -1.0);    // the spread reaches well beyond the best estimate on both sides
+  EXPECT_GT(highest, 1.0);
 }
 
 }  // namespace

@@ -92,6 +92,7 @@ struct CorridorPlan {
 
 struct EdrPlan {
   std::size_t index = 0;  // position among the scenario's EDRs (file order): part of the RNG key
+  std::uint64_t key = 0;  // edr_key(Plan::seed, index) (rng.h), the part of its trials' keys they share
   std::string id;
   std::string vehicle;
   bool on_vehicle_1 = true;                // the EDR is on impact.vehicle_1
@@ -139,6 +140,9 @@ Plan make_plan(const scenario::Scenario& s, const std::vector<scenario::Corridor
 
 // Trial `trial` of one run: samples the inputs and the reading, corrects, measures. Pure and
 // allocation-free. With `sample` false it is the best estimate (no sampling, no corridor, no cut).
+// The cosine and sine of the sampled heading are computed once, for the correction and the closing
+// direction alike, and the PDOF angle of a sampled trial is taken relative to the best estimate's
+// direction (one atan2, see monte_carlo.cpp).
 TrialResult run_trial(const Plan& plan, const RunPlan& run, std::uint64_t trial, bool sample = true);
 
 }  // namespace crashfit::uncertainty

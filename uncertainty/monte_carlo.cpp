@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 
 #include "vehicle/inertia.h"
 
@@ -164,6 +163,18 @@ bool same_correction(const edr::CorrectionDef& a, const edr::CorrectionDef& b) {
   return a.singular_det_R == b.singular_det_R && a.warn_det_R == b.warn_det_R;
 }
 
+// Component i of an input's offset, the next draw of its stream. The trial takes the components
+// one by one as scalars: an array written element by element and read back whole stalls the
+// load on the two stores (a third of a trial's time).
+inline double offset(const Perturbation& p, std::size_t i, Stream& g) {
+  switch (p.distribution) {
+    case DistributionKind::Uniform: return sample_uniform(g, p.lo[i], p.hi[i]);
+    case DistributionKind::Triangular: return sample_triangular(g, p.lo[i], 0.0, p.hi[i]);
+    case DistributionKind::Normal: return p.sigma[i] * sample_truncated_standard_normal(g, p.truncate_sigma);
+  }
+  return 0.0;
+}
+
 // One thread's statistics, with its key buffers (kept between chunks so that their memory is
 // allocated once per thread).
 struct Local {
@@ -254,14 +265,7 @@ McDef mc_defaults() { return McDef{}; }
 
 std::array<double, 2> sample_offsets(const Perturbation& p, Stream& g) {
   std::array<double, 2> d{0.0, 0.0};
-  for (int c = 0; c < p.components; ++c) {
-    const auto i = static_cast<std::size_t>(c);
-    switch (p.distribution) {
-      case DistributionKind::Uniform: d[i] = sample_uniform(g, p.lo[i], p.hi[i]); break;
-      case DistributionKind::Triangular: d[i] = sample_triangular(g, p.lo[i], 0.0, p.hi[i]); break;
-      case DistributionKind::Normal: d[i] = p.sigma[i] * sample_truncated_standard_normal(g, p.truncate_sigma); break;
-    }
-  }
+  for (std::size_t i = 0; i < static_cast<std::size_t>(p.components); ++i) d[i] = offset(p, i, g);
   return d;
 }
 
@@ -322,6 +326,7 @@ Plan make_plan(const scenario::Scenario& s, const std::vector<CorridorDef>& corr
     for (const scenario::EdrDef& e : v.edrs) {
       EdrPlan ep;
       ep.index = index++;
+      ep.key = edr_key(plan.seed, ep.index);
       ep.id = e.id;
       ep.vehicle = v.id;
       ep.on_vehicle_1 = v.id == imp.vehicle_1;
@@ -387,34 +392,47 @@ TrialResult run_trial(const Plan& plan, const RunPlan& run, std::uint64_t trial,
   Vec2 r_A = e.r_A_m;
   Vec2 dv = e.dv_A_mps;
   if (sample) {
+    const std::uint64_t key = trial_key(e.key, trial);  // stream_key's common part
     for (const Perturbation& q : e.perturbations) {
-      Stream g(stream_key(plan.seed, e.index, trial, q.stream));
-      const std::array<double, 2> d = sample_offsets(q, g);
+      // sample_offsets, component by component.
+      Stream g(stream_key_of(key, q.stream));
+      const double d0 = offset(q, 0, g);
+      const double d1 = q.components > 1 ? offset(q, 1, g) : 0.0;
       switch (q.slot) {
-        case Slot::Heading: imp.heading_2_in_1_rad += d[0]; break;
-        case Slot::Restitution: imp.restitution += d[0]; break;
-        case Slot::Centroid1: imp.body_1.r_P_m += Vec2(d[0], d[1]); break;
-        case Slot::Centroid2: imp.body_2.r_P_m += Vec2(d[0], d[1]); break;
-        case Slot::Inertia1: imp.body_1.yaw_inertia_kgm2 += d[0]; break;
-        case Slot::Inertia2: imp.body_2.yaw_inertia_kgm2 += d[0]; break;
-        case Slot::Mass1: imp.body_1.mass_kg += d[0]; break;
-        case Slot::Mass2: imp.body_2.mass_kg += d[0]; break;
+        case Slot::Heading: imp.heading_2_in_1_rad += d0; break;
+        case Slot::Restitution: imp.restitution += d0; break;
+        case Slot::Centroid1: imp.body_1.r_P_m += Vec2(d0, d1); break;
+        case Slot::Centroid2: imp.body_2.r_P_m += Vec2(d0, d1); break;
+        case Slot::Inertia1: imp.body_1.yaw_inertia_kgm2 += d0; break;
+        case Slot::Inertia2: imp.body_2.yaw_inertia_kgm2 += d0; break;
+        case Slot::Mass1: imp.body_1.mass_kg += d0; break;
+        case Slot::Mass2: imp.body_2.mass_kg += d0; break;
         case Slot::EdrPosition:
-          r_A += q.rotate ? geom::rotate(geom::Rot{q.cos_yaw, q.sin_yaw}, Vec2(d[0], d[1])) : Vec2(d[0], d[1]);
+          r_A += q.rotate ? geom::rotate(geom::Rot{q.cos_yaw, q.sin_yaw}, Vec2(d0, d1)) : Vec2(d0, d1);
           break;
       }
     }
     const CorridorPlan& cp = run.corridor_plan;
     if (cp.active) {
       // The true reading, uniform within the corridor, component by component (corridor.h).
-      Stream g(stream_key(plan.seed, e.index, trial, kCorridorStream));
+      Stream g(stream_key_of(key, kCorridorStream));
       const double a = sample_uniform(g, cp.interval[0].lo, cp.interval[0].hi);
       const double b = sample_uniform(g, cp.interval[1].lo, cp.interval[1].hi);
       dv = cp.rotate ? geom::rotate(geom::Rot{cp.cos_yaw, cp.sin_yaw}, Vec2(a, b)) : Vec2(a, b);
     }
   }
   const edr::CorrectionInput in = edr::edr_correction_input(imp, e.on_vehicle_1, r_A, dv);
-  const edr::CorrectionResult r = edr::correct(in, plan.correction);
+  // Rot(θ2) of the impact's heading, for the closing direction, and of the correction's (the same
+  // for an EDR on impact.vehicle_1; the negated heading for one on vehicle_2), each as geom::rot
+  // gives it, so that the trial's numbers are the `correct` stage's bit for bit.
+  const geom::Rot rot_impact = geom::rot(imp.heading_2_in_1_rad);
+  const geom::Rot rot_in = e.on_vehicle_1 ? rot_impact : geom::rot(in.heading_2_in_1_rad);
+  // A sampled trial's PDOF is measured from the best estimate's direction (below), so the
+  // correction's own angles are not needed; the best estimate and a run whose best estimate
+  // failed take the angle itself.
+  const bool relative_pdof = sample && run.best.status == TrialStatus::Ok;
+  const edr::CorrectionResult r =
+      edr::correct(in, plan.correction, rot_in, relative_pdof ? edr::PdofAngles::Skip : edr::PdofAngles::Compute);
   TrialResult out;
   switch (r.status) {
     case edr::CorrectionStatus::Singular: out.status = TrialStatus::Singular; return out;
@@ -429,15 +447,17 @@ TrialResult run_trial(const Plan& plan, const RunPlan& run, std::uint64_t trial,
   out.values[kDvY] = k.dv_1_mps.y();
   out.values[kDvMag] = k.dv_1_mag_mps;
   out.values[kDomega] = k.domega_1_radps;
-  // The PDOF within ±180° of the best estimate's, so that a spread across the ±180° cut stays one
-  // interval (the best estimate itself is wrapped by eq. 84's atan2).
+  // The PDOF within ±180° of the best estimate's b, so that a spread across the ±180° cut stays one
+  // interval (the best estimate itself is wrapped by eq. 84's atan2): b plus the angle from the
+  // best estimate's Δv_b to this trial's Δv, atan2(Δv_b × Δv, Δv_b·Δv), which is
+  // b + remainder(pdof − b, 2π) with one atan2 instead of two functions.
   out.values[kPdof] = k.pdof_1_rad;
-  if (sample && run.best.status == TrialStatus::Ok) {
-    const double b = run.best.values[kPdof];
-    out.values[kPdof] = b + std::remainder(k.pdof_1_rad - b, 2.0 * std::numbers::pi);
+  if (relative_pdof) {
+    const Vec2 dv_b(run.best.values[kDvX], run.best.values[kDvY]);
+    out.values[kPdof] = run.best.values[kPdof] + std::atan2(geom::cross(dv_b, k.dv_1_mps), dv_b.dot(k.dv_1_mps));
   }
   if (plan.closing.known()) {
-    const auto v = edr::closing_speed(plan.closing, imp.heading_2_in_1_rad, k, e.on_vehicle_1);
+    const auto v = edr::closing_speed(plan.closing, imp.heading_2_in_1_rad, rot_impact, k, e.on_vehicle_1);
     if (!v) {
       out.status = TrialStatus::NoClosingSpeed;
       return out;

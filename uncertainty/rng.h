@@ -24,13 +24,21 @@ constexpr std::uint64_t mix64(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
-// The starting state of one stream of one trial.
+// The starting state of one stream of one trial, chained in three steps so that a caller drawing
+// many streams of one trial (the Monte Carlo) computes the common part once:
+// stream_key(s, e, t, n) = stream_key_of(trial_key(edr_key(s, e), t), n).
+constexpr std::uint64_t edr_key(std::uint64_t seed, std::uint64_t edr_index) {
+  return mix64(mix64(seed + kGoldenGamma) ^ (edr_index + 0x632BE59BD9B4E019ull));
+}
+constexpr std::uint64_t trial_key(std::uint64_t edr_key_value, std::uint64_t trial) {
+  return mix64(edr_key_value ^ (trial + 0x8CB92BA72F3D8DD7ull));
+}
+constexpr std::uint64_t stream_key_of(std::uint64_t trial_key_value, std::uint64_t stream) {
+  return mix64(trial_key_value ^ (stream + 0xD1B54A32D192ED03ull));
+}
 constexpr std::uint64_t stream_key(std::uint64_t seed, std::uint64_t edr_index, std::uint64_t trial,
                                    std::uint64_t stream) {
-  std::uint64_t k = mix64(seed + kGoldenGamma);
-  k = mix64(k ^ (edr_index + 0x632BE59BD9B4E019ull));
-  k = mix64(k ^ (trial + 0x8CB92BA72F3D8DD7ull));
-  return mix64(k ^ (stream + 0xD1B54A32D192ED03ull));
+  return stream_key_of(trial_key(edr_key(seed, edr_index), trial), stream);
 }
 
 // One stream: SplitMix64 from its key. Plain data, no allocation.

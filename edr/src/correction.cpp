@@ -14,14 +14,14 @@ namespace {
 
 using geom::cross;  // eq. (66)
 
-// Euclidean length. The sum of squares is exact enough wherever it is a normal number (lengths
-// from 1e-154 to 1e154); only outside that range does it underflow or overflow, and there
-// std::hypot's scaling is used. std::hypot everywhere cost 3 of every 10 ns of a correction.
-double length(const Vec2& v) {
-  const double sq = v.x() * v.x() + v.y() * v.y();
-  if (sq >= std::numeric_limits<double>::min() && sq <= std::numeric_limits<double>::max()) return std::sqrt(sq);
-  return std::hypot(v.x(), v.y());
-}
+bool normal_positive(double x) { return x >= std::numeric_limits<double>::min() && x <= std::numeric_limits<double>::max(); }
+
+// Euclidean length from the sum of squares sq = |v|². The square root of sq is exact enough
+// wherever sq is a normal number (lengths from 1e-154 to 1e154); only outside that range does it
+// underflow or overflow, and there std::hypot's scaling is used. std::hypot everywhere cost 3 of
+// every 10 ns of a correction.
+double length(const Vec2& v, double sq) { return normal_positive(sq) ? std::sqrt(sq) : std::hypot(v.x(), v.y()); }
+double length(const Vec2& v) { return length(v, v.squaredNorm()); }
 
 bool finite(double x) { return std::isfinite(x); }
 bool finite(const Vec2& v) { return finite(v.x()) && finite(v.y()); }
@@ -42,18 +42,37 @@ bool valid_body(const BodyParams& b) {
          finite(b.r_P_m) && finite(k_squared(b)) && k_squared(b) > 0.0;
 }
 
+// eqs. (86) and (92) for one body: the signed lever arm h = (r_P × Δv)/|Δv| and γ = k²/(k² + h²),
+// with 1/γ = 1 + h²/k² beside it (the factor eqs. 101 and 103 use). With s = |Δv|² and
+// q = (r_P × Δv)²/k², h²/k² = q/s, so γ = s/(s + q) and 1/γ = 1 + q/s: the three divisions are
+// independent and none waits for |Δv|'s square root but h's. Where s is not a normal number h is
+// formed first (and is 0 for a zero Δv).
+struct LeverArm {
+  double h = 0;
+  double gamma = 1;
+  double inv_gamma = 1;
+};
+inline LeverArm lever_arm(double rP_cross_dv, double dv_sq, double dv_mag, double inv_k_sq) {
+  if (normal_positive(dv_sq)) {
+    const double q = rP_cross_dv * rP_cross_dv * inv_k_sq;
+    return {rP_cross_dv / dv_mag, dv_sq / (dv_sq + q), 1.0 + q / dv_sq};
+  }
+  const double h = dv_mag > 0.0 ? rP_cross_dv / dv_mag : 0.0;
+  const double inv_gamma = 1.0 + h * h * inv_k_sq;
+  return {h, 1.0 / inv_gamma, inv_gamma};
+}
+
 // eq. (67): Δω = (r_P × Δv_CG)/k².
 double delta_omega(const Vec2& dv_cg, const Vec2& r_P, double k_sq) { return cross(r_P, dv_cg) / k_sq; }
 
-// eq. (85)-(86) with its sign kept: h = (r_P × Δv)/|Δv|. Precondition |Δv| > 0.
-double signed_lever_arm(const Vec2& dv_cg, double dv_mag, const Vec2& r_P) { return cross(r_P, dv_cg) / dv_mag; }
-
-// eq. (92): γ = k²/(k² + h²).
-double gamma_factor(double k_sq, double h) { return k_sq / (k_sq + h * h); }
-
-// Appendix 2's rotation M from vehicle 1's axes into vehicle 2's, θ2 = ψ2 − ψ1:
-// x' = cos θ2·v_x + sin θ2·v_y, y' = −sin θ2·v_x + cos θ2·v_y, i.e. Rot(θ2)ᵀ.
-Vec2 frame_1_to_2(double theta_2, const Vec2& v) { return geom::unrotate(geom::rot(theta_2), v); }
+// eqs. (71) and (74) with 1/k² given: R = [[a, b], [c, d]] with
+//   a = 1 + r_Py·r_Ay/k², b = −r_Px·r_Ay/k², c = −r_Py·r_Ax/k², d = 1 + r_Px·r_Ax/k².
+Mat2 reading_matrix_inv_k_sq(const Vec2& r_P_m, const Vec2& r_BA_m, double inv_k_sq) {
+  Mat2 R;
+  R << 1.0 + r_P_m.y() * r_BA_m.y() * inv_k_sq, -r_P_m.x() * r_BA_m.y() * inv_k_sq,  //
+      -r_P_m.y() * r_BA_m.x() * inv_k_sq, 1.0 + r_P_m.x() * r_BA_m.x() * inv_k_sq;
+  return R;
+}
 
 bool corrected_finite(const Corrected& c) {
   return finite(c.dv_1_mps) && finite(c.dv_1_mag_mps) && finite(c.domega_1_radps) && finite(c.pdof_1_rad) &&
@@ -69,21 +88,27 @@ bool corrected_finite(const Corrected& c) {
 // than ~100x; warn_det_R = 0.25: more than ~4x.
 CorrectionDef correction_defaults() { return CorrectionDef{}; }
 
-// eqs. (71) and (74): R = [[a, b], [c, d]] with
-//   a = 1 + r_Py·r_Ay/k², b = −r_Px·r_Ay/k², c = −r_Py·r_Ax/k², d = 1 + r_Px·r_Ax/k².
 Mat2 reading_matrix(const Vec2& r_P_m, const Vec2& r_BA_m, double k_sq_m2) {
-  const double inv_k_sq = 1.0 / k_sq_m2;
-  Mat2 R;
-  R << 1.0 + r_P_m.y() * r_BA_m.y() * inv_k_sq, -r_P_m.x() * r_BA_m.y() * inv_k_sq,  //
-      -r_P_m.y() * r_BA_m.x() * inv_k_sq, 1.0 + r_P_m.x() * r_BA_m.x() * inv_k_sq;
-  return R;
+  return reading_matrix_inv_k_sq(r_P_m, r_BA_m, 1.0 / k_sq_m2);
+}
+
+CorrectionResult correct(const CorrectionInput& in, const CorrectionDef& def) {
+  return correct(in, def, geom::rot(in.heading_2_in_1_rad), PdofAngles::Compute);
 }
 
 // eqs. (67)-(105) for one EDR: R (71), |R| (79), Δv_CG = R⁻¹·Δv_A (78, 81-82), Δω1 (67),
 // PDOF (83-84), lever arm (86, signed), γ (92), vehicle 2 from momentum (102) rotated into its
-// own frame (Appendix 2), the closing-velocity component along the PDOF (101 and 105) and the
+// own frame (Appendix 2), the closing-velocity component along the PDOF (101 and 103-105) and the
 // error amplification of an additive reading offset (124-125).
-CorrectionResult correct(const CorrectionInput& in, const CorrectionDef& def) {
+//
+// Cost: no division waits for more than one other. 1/k² = m/I and 1/|R| = I/(I + m·r_P·r_A) come
+// straight from the inputs (beside the k² = I/m that the validity check and the R0-line distance
+// use, and m1/m2 and 1/(1 + ε)); Δv_CG is then multiplications, and each body's h, γ and 1/γ are
+// three independent divisions (lever_arm). The only transcendental functions are two square roots
+// (|r_P|, |Δv1|) and, when asked, the two atan2 of the PDOF angles; vehicle 2's cosine and sine
+// come from the caller.
+CorrectionResult correct(const CorrectionInput& in, const CorrectionDef& def, const geom::Rot& rot_2_in_1,
+                         PdofAngles angles) {
   CorrectionResult out;
   if (!valid_body(in.body_1) || !valid_body(in.body_2) || !finite(in.heading_2_in_1_rad) ||
       !finite(in.restitution) || in.restitution < 0.0 || in.restitution > 1.0 || !finite(in.r_BA_m) ||
@@ -94,17 +119,20 @@ CorrectionResult correct(const CorrectionInput& in, const CorrectionDef& def) {
 
   const Vec2& r_P = in.body_1.r_P_m;
   const Vec2& r_A = in.r_BA_m;
+  const double m1 = in.body_1.mass_kg, m2 = in.body_2.mass_kg;
+  const double I1 = in.body_1.yaw_inertia_kgm2;
   const double k1_sq = k_squared(in.body_1);
-  const double k2_sq = k_squared(in.body_2);
+  const double inv_k1_sq = m1 / I1;  // 1/k² = m/I, not 1/(I/m): one division less on the path
 
-  out.R = reading_matrix(r_P, r_A, k1_sq);                        // eq. (71)
+  out.R = reading_matrix_inv_k_sq(r_P, r_A, inv_k1_sq);  // eq. (71)
   // eq. (79): |R| = ad − bc = 1 + (r_P·r_A)/k². The second form is the same number without the
   // cancellation of ad − bc near the R0 line.
-  out.det_R = 1.0 + r_P.dot(r_A) / k1_sq;
+  const double rP_dot_rA = r_P.dot(r_A);
+  out.det_R = 1.0 + rP_dot_rA * inv_k1_sq;
   // Distance of A from the R0 line r_P·r_A = −k² (eq. 106): |r_P·r_A + k²|/|r_P|.
   const double r_P_len = length(r_P);
   out.has_r0_line = r_P_len > 0.0;
-  out.distance_to_r0_line_m = out.has_r0_line ? std::abs(r_P.dot(r_A) + k1_sq) / r_P_len : 0.0;
+  out.distance_to_r0_line_m = out.has_r0_line ? std::abs(rP_dot_rA + k1_sq) / r_P_len : 0.0;
   if (!finite(out.R) || !finite(out.det_R) || !finite(out.distance_to_r0_line_m)) {
     out = CorrectionResult{};
     out.status = CorrectionStatus::InvalidInput;
@@ -119,13 +147,14 @@ CorrectionResult correct(const CorrectionInput& in, const CorrectionDef& def) {
 
   const double a = out.R(0, 0), b = out.R(0, 1), c = out.R(1, 0), d = out.R(1, 1);
   // eq. (78): R⁻¹ = (1/|R|)·[[d, −b], [−c, a]]; eqs. (81)-(82): Δv_CG = R⁻¹·Δv_A. The one division
-  // of the correction.
-  const double inv_det = 1.0 / out.det_R;
+  // by |R|, as 1/|R| = k²/(k² + r_P·r_A) = I/(I + m·r_P·r_A) (eq. 79), straight from the inputs.
+  const double inv_det = I1 / (I1 + m1 * rP_dot_rA);
 
   Corrected r;
   const Vec2& dv_A = in.dv_1A_mps;
   r.dv_1_mps = Vec2((d * dv_A.x() - b * dv_A.y()) * inv_det, (a * dv_A.y() - c * dv_A.x()) * inv_det);
-  r.dv_1_mag_mps = length(r.dv_1_mps);
+  const double dv_1_sq = r.dv_1_mps.squaredNorm();
+  r.dv_1_mag_mps = length(r.dv_1_mps, dv_1_sq);
   if (!finite(r.dv_1_mps) || !finite(r.dv_1_mag_mps)) {
     out = CorrectionResult{};
     out.status = CorrectionStatus::InvalidInput;
@@ -136,33 +165,48 @@ CorrectionResult correct(const CorrectionInput& in, const CorrectionDef& def) {
     return out;
   }
 
-  // Vehicle 1.
-  r.domega_1_radps = delta_omega(r.dv_1_mps, r_P, k1_sq);                   // eq. (67)
-  r.pdof_1_rad = std::atan2(r.dv_1_mps.y(), r.dv_1_mps.x());                 // eqs. (83)-(84)
-  r.lever_arm_1_m = signed_lever_arm(r.dv_1_mps, r.dv_1_mag_mps, r_P);      // eq. (86), signed
-  r.gamma_1 = gamma_factor(k1_sq, r.lever_arm_1_m);                          // eq. (92)
+  // Vehicle 1. eq. (66): r_P × Δv_CG, shared by eq. (67) and eq. (86).
+  const double rP_cross_dv_1 = cross(r_P, r.dv_1_mps);
+  r.domega_1_radps = rP_cross_dv_1 * inv_k1_sq;  // eq. (67)
+  const LeverArm arm_1 = lever_arm(rP_cross_dv_1, dv_1_sq, r.dv_1_mag_mps, inv_k1_sq);  // eqs. (86), (92)
+  r.lever_arm_1_m = arm_1.h;
+  r.gamma_1 = arm_1.gamma;
+  const double inv_gamma_1 = arm_1.inv_gamma;
 
-  // Vehicle 2: eq. (102) m1·Δv1 = −m2·Δv2, then Appendix 2's M into vehicle 2's frame.
-  const double mass_ratio = in.body_1.mass_kg / in.body_2.mass_kg;
+  // Vehicle 2: eq. (102) m1·Δv1 = −m2·Δv2, then Appendix 2's M = Rot(θ2)ᵀ into vehicle 2's frame:
+  // x' = cos θ2·v_x + sin θ2·v_y, y' = −sin θ2·v_x + cos θ2·v_y.
+  const double mass_ratio = m1 / m2;
   r.dv_2_in_1_mps = -mass_ratio * r.dv_1_mps;
-  r.dv_2_mps = frame_1_to_2(in.heading_2_in_1_rad, r.dv_2_in_1_mps);
+  r.dv_2_mps = geom::unrotate(rot_2_in_1, r.dv_2_in_1_mps);
   r.dv_2_mag_mps = mass_ratio * r.dv_1_mag_mps;  // a rotation keeps the length
   const Vec2& r_2P = in.body_2.r_P_m;
-  r.domega_2_radps = delta_omega(r.dv_2_mps, r_2P, k2_sq);                  // eq. (67)
-  r.pdof_2_rad = std::atan2(r.dv_2_mps.y(), r.dv_2_mps.x());                 // eqs. (83)-(84)
-  r.lever_arm_2_m = r.dv_2_mag_mps > 0.0 ? signed_lever_arm(r.dv_2_mps, r.dv_2_mag_mps, r_2P) : 0.0;
-  r.gamma_2 = gamma_factor(k2_sq, r.lever_arm_2_m);                          // eq. (92)
+  const double inv_k2_sq = m2 / in.body_2.yaw_inertia_kgm2;
+  const double r2P_cross_dv_2 = cross(r_2P, r.dv_2_mps);  // eq. (66)
+  r.domega_2_radps = r2P_cross_dv_2 * inv_k2_sq;          // eq. (67)
+  const LeverArm arm_2 =
+      lever_arm(r2P_cross_dv_2, r.dv_2_mps.squaredNorm(), r.dv_2_mag_mps, inv_k2_sq);  // eqs. (86), (92)
+  r.lever_arm_2_m = arm_2.h;
+  r.gamma_2 = arm_2.gamma;
+  const double inv_gamma_2 = arm_2.inv_gamma;
 
   // eq. (101): |v_rel,i·Δv̂1| = (|Δv1|/γ1 + |Δv2|/γ2)/(1 + ε).
-  const double one_plus_eps = 1.0 + in.restitution;
-  r.closing_speed_pdof_mps = (r.dv_1_mag_mps / r.gamma_1 + r.dv_2_mag_mps / r.gamma_2) / one_plus_eps;
-  // eq. (105): the same from vehicle 1's Δv alone, m1·|Δv1|·(1/(γ1·m1) + 1/(γ2·m2))/(1 + ε).
-  r.closing_speed_pdof_one_dv_mps =
-      in.body_1.mass_kg * r.dv_1_mag_mps *
-      (1.0 / (r.gamma_1 * in.body_1.mass_kg) + 1.0 / (r.gamma_2 * in.body_2.mass_kg)) / one_plus_eps;
+  const double inv_one_plus_eps = 1.0 / (1.0 + in.restitution);
+  r.closing_speed_pdof_mps = (r.dv_1_mag_mps * inv_gamma_1 + r.dv_2_mag_mps * inv_gamma_2) * inv_one_plus_eps;
+  // eq. (105): the same from vehicle 1's Δv alone, m1·|Δv1|·(1/(γ1·m1) + 1/(γ2·m2))/(1 + ε), i.e.
+  // eq. (103)'s |Δv1|·(1/γ1 + (m1/m2)/γ2)/(1 + ε).
+  r.closing_speed_pdof_one_dv_mps = r.dv_1_mag_mps * (inv_gamma_1 + mass_ratio * inv_gamma_2) * inv_one_plus_eps;
 
   // eqs. (124)-(125): an offset δ on both reading components moves Δv_CG by δ·((d−b), (a−c))/|R|.
   r.sensitivity = Vec2((d - b) * inv_det, (a - c) * inv_det);
+
+  // eqs. (83)-(84): the PDOF, the direction of Δv_CG (of J = m·Δv_CG), as an angle from +x.
+  switch (angles) {
+    case PdofAngles::Compute:
+      r.pdof_1_rad = std::atan2(r.dv_1_mps.y(), r.dv_1_mps.x());
+      r.pdof_2_rad = std::atan2(r.dv_2_mps.y(), r.dv_2_mps.x());
+      break;
+    case PdofAngles::Skip: break;
+  }
 
   if (!corrected_finite(r)) {  // only reachable by overflow from absurd inputs
     out = CorrectionResult{};
@@ -201,13 +245,19 @@ std::optional<Vec2> r0_point(const Vec2& dv_cg_mps, const Vec2& r_P_m, double k_
   return p;
 }
 
-// Appendix 2: v_c = v_c,PDOF/|cos φ| with cos φ = Δv̂1·v̂_rel (the closing direction).
+// Appendix 2: v_c = v_c,PDOF/|cos φ| with cos φ = Δv̂1·v̂_rel (the closing direction), taken as
+// |u·w|/(|u|·|w|), so that the two directions need not be unit vectors: one division for the
+// cosine where the product of the lengths is a normal number, the unit vectors outside that range.
 std::optional<double> closing_speed_along(double closing_speed_pdof_mps, const Vec2& dv_1_hat,
                                           const Vec2& closing_dir_1) {
-  const auto u = unit(dv_1_hat);
-  const auto w = unit(closing_dir_1);
-  if (!u || !w || !finite(closing_speed_pdof_mps)) return std::nullopt;
-  const double cos_phi = std::abs(u->dot(*w));
+  const double nu = length(dv_1_hat);
+  const double nw = length(closing_dir_1);
+  if (!(nu > 0.0) || !finite(nu) || !(nw > 0.0) || !finite(nw) || !finite(closing_speed_pdof_mps)) return std::nullopt;
+  const double norms = nu * nw;
+  const double dot = dv_1_hat.dot(closing_dir_1);
+  const bool scaled = norms >= std::numeric_limits<double>::min() && norms <= std::numeric_limits<double>::max() &&
+                      finite(dot);
+  const double cos_phi = scaled ? std::abs(dot) / norms : std::abs((dv_1_hat / nu).dot(closing_dir_1 / nw));
   if (cos_phi < kDirectionTolerance) return std::nullopt;
   return closing_speed_pdof_mps / cos_phi;
 }

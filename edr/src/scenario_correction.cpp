@@ -72,10 +72,16 @@ std::optional<PreImpactSpeeds> pre_impact_speeds(const ClosingKnowledge& c, doub
 }
 
 std::optional<double> closing_speed(const ClosingKnowledge& c, double th, const Corrected& k, bool on_vehicle_1) {
-  if (c.at_rest != AtRest::Unknown) return closing_speed(k, closing_direction(c.at_rest, th, on_vehicle_1));
+  return closing_speed(c, th, geom::rot(th), k, on_vehicle_1);
+}
+
+// x̂2 = (cos θ2, sin θ2) = direction(θ2) is rot_2_in_1's first column.
+std::optional<double> closing_speed(const ClosingKnowledge& c, double th, const geom::Rot& rot_2_in_1,
+                                    const Corrected& k, bool on_vehicle_1) {
+  if (c.at_rest != AtRest::Unknown) return closing_speed(k, closing_direction(c.at_rest, rot_2_in_1, on_vehicle_1));
   const auto v = pre_impact_speeds(c, th, k, on_vehicle_1);
   if (!v) return std::nullopt;
-  return (v->speed_1_mps * Vec2(1.0, 0.0) - v->speed_2_mps * direction(th)).norm();
+  return (v->speed_1_mps * Vec2(1.0, 0.0) - v->speed_2_mps * Vec2(rot_2_in_1.c, rot_2_in_1.s)).norm();
 }
 
 namespace {
@@ -113,18 +119,6 @@ AtRest at_rest_role(const scenario::ImpactDef& imp) {
   return *imp.at_rest == imp.vehicle_1 ? AtRest::Vehicle1 : AtRest::Vehicle2;
 }
 
-CorrectionInput edr_correction_input(const ImpactInputs& imp, bool on_vehicle_1, const Vec2& r_BA_m,
-                                     const Vec2& dv_A_mps) {
-  CorrectionInput in;
-  in.body_1 = on_vehicle_1 ? imp.body_1 : imp.body_2;
-  in.body_2 = on_vehicle_1 ? imp.body_2 : imp.body_1;
-  in.heading_2_in_1_rad = on_vehicle_1 ? imp.heading_2_in_1_rad : -imp.heading_2_in_1_rad;
-  in.restitution = imp.restitution;
-  in.r_BA_m = r_BA_m;
-  in.dv_1A_mps = dv_A_mps;
-  return in;
-}
-
 CorrectionInput edr_correction_input(const Scenario& s, const VehicleDef& v, const scenario::EdrDef& e) {
   const ImpactInputs imp = impact_inputs(s);
   if (v.id != s.impact->vehicle_1 && v.id != s.impact->vehicle_2) {
@@ -137,15 +131,20 @@ CorrectionInput edr_correction_input(const Scenario& s, const VehicleDef& v, con
 // −(cos θ2, sin θ2) when vehicle 1 is at rest, and +x̂1 when vehicle 2 is. For an EDR on vehicle 2
 // the direction is rotated into vehicle 2's frame (a vector's components rotate by −θ2).
 std::optional<Vec2> closing_direction(AtRest at_rest, double heading_2_in_1_rad, bool on_vehicle_1) {
+  return closing_direction(at_rest, geom::rot(heading_2_in_1_rad), on_vehicle_1);
+}
+
+std::optional<Vec2> closing_direction(AtRest at_rest, const geom::Rot& rot_2_in_1, bool on_vehicle_1) {
   if (at_rest == AtRest::Unknown) return std::nullopt;
-  Vec2 dir = at_rest == AtRest::Vehicle1 ? Vec2(-direction(heading_2_in_1_rad)) : Vec2(1.0, 0.0);
-  if (!on_vehicle_1) dir = geom::unrotate(geom::rot(heading_2_in_1_rad), dir);
+  Vec2 dir = at_rest == AtRest::Vehicle1 ? Vec2(-rot_2_in_1.c, -rot_2_in_1.s) : Vec2(1.0, 0.0);
+  if (!on_vehicle_1) dir = geom::unrotate(rot_2_in_1, dir);
   return dir;
 }
 
+// Δv̂1 is Δv1 itself: closing_speed_along takes the cosine between directions of any length.
 std::optional<double> closing_speed(const Corrected& k, const std::optional<Vec2>& closing_dir) {
   if (!closing_dir) return std::nullopt;
-  return closing_speed_along(k.closing_speed_pdof_mps, k.dv_1_mps / k.dv_1_mag_mps, *closing_dir);
+  return closing_speed_along(k.closing_speed_pdof_mps, k.dv_1_mps, *closing_dir);
 }
 
 ScenarioCorrection correct_scenario(const Scenario& s, const std::optional<std::string>& only_edr,

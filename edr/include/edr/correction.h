@@ -97,9 +97,24 @@ struct CorrectionResult {
 // The matrix R of eqs. (71)/(74) for EDR position r_A, impulse centroid r_P, radius of gyration².
 Mat2 reading_matrix(const Vec2& r_P_m, const Vec2& r_BA_m, double k_sq_m2);
 
-// The full correction for one EDR (eqs. 67-105). Never produces inf or NaN: a singular R or a
-// zero Δv is a status.
+// Whether correct() computes the two PDOF angles (eq. 84's direction as an angle: one atan2 each,
+// about half of a correction's time). Every other output is computed either way.
+enum class PdofAngles {
+  Compute,
+  Skip,  // pdof_1_rad and pdof_2_rad are left 0; the directions are dv_1_mps and dv_2_mps
+};
+
+// The full correction for one EDR (eqs. 67-105), PDOF angles included. Never produces inf or NaN:
+// a singular R or a zero Δv is a status.
 CorrectionResult correct(const CorrectionInput& in, const CorrectionDef& def);
+
+// The same for a caller that already has vehicle 2's frame, rot_2_in_1 = geom::rot(
+// in.heading_2_in_1_rad) (Appendix 2's M is its transpose), and says whether it needs the PDOF
+// angles: the Monte Carlo's trial, which samples the heading and needs its cosine and sine for the
+// closing direction as well, computes them once. Every output it computes is bit for bit the one
+// correct(in, def) gives. Precondition: rot_2_in_1 is geom::rot(in.heading_2_in_1_rad).
+CorrectionResult correct(const CorrectionInput& in, const CorrectionDef& def, const geom::Rot& rot_2_in_1,
+                         PdofAngles angles);
 
 // eq. (76): the reading an ideal EDR at r_A would record for a CG Δv (forward model, for maps and
 // round trips).
@@ -115,7 +130,8 @@ std::optional<Vec2> r0_point(const Vec2& dv_cg_mps, const Vec2& r_P_m, double k_
 
 // Closing speed along a known closing direction (Appendix 2): the eq. (101) component divided by
 // |cos φ|, φ the angle between Δv̂1 and the closing-velocity direction. nullopt when the two are
-// perpendicular (cos φ = 0: the component gives no information on the speed).
+// perpendicular (cos φ = 0: the component gives no information on the speed), or either direction
+// is zero or not finite. The directions need not be unit vectors (Δv1 itself will do).
 std::optional<double> closing_speed_along(double closing_speed_pdof_mps, const Vec2& dv_1_hat,
                                           const Vec2& closing_dir_1);
 

@@ -64,9 +64,18 @@ AtRest at_rest_role(const scenario::ImpactDef& imp);
 
 // The CorrectionInput for one EDR at r_A with reading dv_A (vehicle axes): the EDR's vehicle is
 // "vehicle 1" of the equations, so an EDR on impact.vehicle_2 swaps the two bodies and the
-// relative heading changes sign. Allocation-free.
-CorrectionInput edr_correction_input(const ImpactInputs& imp, bool on_vehicle_1, const Vec2& r_BA_m,
-                                     const Vec2& dv_A_mps);
+// relative heading changes sign. Allocation-free; inline, as the Monte Carlo's trial calls it.
+inline CorrectionInput edr_correction_input(const ImpactInputs& imp, bool on_vehicle_1, const Vec2& r_BA_m,
+                                            const Vec2& dv_A_mps) {
+  CorrectionInput in;
+  in.body_1 = on_vehicle_1 ? imp.body_1 : imp.body_2;
+  in.body_2 = on_vehicle_1 ? imp.body_2 : imp.body_1;
+  in.heading_2_in_1_rad = on_vehicle_1 ? imp.heading_2_in_1_rad : -imp.heading_2_in_1_rad;
+  in.restitution = imp.restitution;
+  in.r_BA_m = r_BA_m;
+  in.dv_1A_mps = dv_A_mps;
+  return in;
+}
 // The same with the scenario's best values for EDR `e` of vehicle `v` (which must be in the impact).
 CorrectionInput edr_correction_input(const scenario::Scenario& s, const scenario::VehicleDef& v,
                                      const scenario::EdrDef& e);
@@ -75,6 +84,8 @@ CorrectionInput edr_correction_input(const scenario::Scenario& s, const scenario
 // sideslip at impact). The unit vector, in the EDR vehicle's frame; nullopt when at_rest is
 // unknown. Allocation-free.
 std::optional<Vec2> closing_direction(AtRest at_rest, double heading_2_in_1_rad, bool on_vehicle_1);
+// The same with rot_2_in_1 = geom::rot(heading_2_in_1_rad) given (bit for bit the same result).
+std::optional<Vec2> closing_direction(AtRest at_rest, const geom::Rot& rot_2_in_1, bool on_vehicle_1);
 
 // The closing speed along a known closing direction (Appendix 2, closing_speed_along), nullopt
 // when the direction is unknown or perpendicular to Δv̂1.
@@ -104,6 +115,10 @@ std::optional<PreImpactSpeeds> pre_impact_speeds(const ClosingKnowledge& c, doub
 // nullopt when c is unknown or the geometry degenerate. Allocation-free.
 std::optional<double> closing_speed(const ClosingKnowledge& c, double heading_2_in_1_rad, const Corrected& k,
                                     bool on_vehicle_1);
+// The same with rot_2_in_1 = geom::rot(heading_2_in_1_rad) given, as the Monte Carlo's trial has it
+// from its correction (bit for bit the same result).
+std::optional<double> closing_speed(const ClosingKnowledge& c, double heading_2_in_1_rad, const geom::Rot& rot_2_in_1,
+                                    const Corrected& k, bool on_vehicle_1);
 
 // Corrects all EDRs of the scenario, or only the one with id `only_edr`. Throws InputError when the
 // scenario has no [impact], no EDRs, an EDR on a vehicle outside the impact, or no EDR named
