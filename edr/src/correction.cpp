@@ -52,7 +52,7 @@ struct LeverArm {
   double gamma = 1;
   double inv_gamma = 1;
 };
-inline LeverArm lever_arm(double rP_cross_dv, double dv_sq, double dv_mag, double inv_k_sq) {
+[[gnu::always_inline]] inline LeverArm lever_arm(double rP_cross_dv, double dv_sq, double dv_mag, double inv_k_sq) {
   if (normal_positive(dv_sq)) {
     const double q = rP_cross_dv * rP_cross_dv * inv_k_sq;
     return {rP_cross_dv / dv_mag, dv_sq / (dv_sq + q), 1.0 + q / dv_sq};
