@@ -165,7 +165,7 @@ bool same_correction(const edr::CorrectionDef& a, const edr::CorrectionDef& b) {
 
 // Component i of an input's offset, the next draw of its stream. The trial takes the components
 // one by one as scalars: an array written element by element and read back whole stalls the
-// load on the two stores (a third of a trial's time).
+// load on the two stores (a fifth of a trial's time in a profile).
 inline double offset(const Perturbation& p, std::size_t i, Stream& g) {
   switch (p.distribution) {
     case DistributionKind::Uniform: return sample_uniform(g, p.lo[i], p.hi[i]);
