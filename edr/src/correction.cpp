@@ -23,9 +23,7 @@ bool normal_positive(double x) { return x >= std::numeric_limits<double>::min() 
 double length(const Vec2& v, double sq) { return normal_positive(sq) ? std::sqrt(sq) : std::hypot(v.x(), v.y()); }
 double length(const Vec2& v) { return length(v, v.squaredNorm()); }
 
-bool finite(double x) { return std::isfinite(x); }
-bool finite(const Vec2& v) { return finite(v.x()) && finite(v.y()); }
-bool finite(const Mat2& m) { return finite(m(0, 0)) && finite(m(0, 1)) && finite(m(1, 0)) && finite(m(1, 1)); }
+using geom::finite;
 
 // A unit vector along v, or nullopt when v has no direction (zero or not finite).
 std::optional<Vec2> unit(const Vec2& v) {
