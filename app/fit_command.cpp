@@ -19,7 +19,7 @@ struct FitCommandOptions : ScenarioOptions {
 
 int run_fit_command(const FitCommandOptions& o, std::ostream& out, std::ostream& err) {
   const scenario::Scenario s = load_scenario(o.scenario, err, o.vehicles);
-  const scenario::FitDef def = optimizer::fit_configuration(s, o.variant);
+  const scenario::FitSpec def = optimizer::fit_configuration(s, o.variant);
   const optimizer::FitProblem problem = fit_problem_for(s, o.variant, display_system(s, o.units), err);
   optimizer::FitProgress progress;
   if (shows_progress(err)) {

@@ -57,13 +57,13 @@ uncertainty::Shard parse_shard(const std::string& text) {
   return s;
 }
 
-std::vector<scenario::CorridorDef> corridors_for(const scenario::Scenario& s, const std::string& flag) {
-  if (flag == "none") return {scenario::CorridorDef{}};
+std::vector<scenario::CorridorSpec> corridors_for(const scenario::Scenario& s, const std::string& flag) {
+  if (flag == "none") return {scenario::CorridorSpec{}};
   if (flag == "paper") return {scenario::paper_corridor()};
   if (!flag.empty()) return {scenario::load_corridor_file(flag)};
   // Without --corridor: the readings as recorded (Tables 5 and 7), and the scenario's corridor, or
   // the paper's when the scenario names none (Figures 21 and 22).
-  return {scenario::CorridorDef{}, uncertainty::default_corridor(s)};
+  return {scenario::CorridorSpec{}, uncertainty::default_corridor(s)};
 }
 
 // A progress line on stderr, only when it is a terminal.

@@ -80,7 +80,7 @@ sim::FiniteImpactDef finite_def(const PulseOptions& o) {
 }
 
 // The finite impact's input from the scenario's impact, and which of its bodies carries the EDR.
-sim::FiniteImpactInput finite_input(const scenario::Scenario& s, const scenario::VehicleDef& v, int& body) {
+sim::FiniteImpactInput finite_input(const scenario::Scenario& s, const scenario::VehicleSpec& v, int& body) {
   if (!s.impact || (v.id != s.impact->vehicle_1 && v.id != s.impact->vehicle_2)) {
     throw InputError({s.file, 0, "impact"}, "a synthetic pulse needs an [impact] section with vehicle \"" + v.id +
                                                 "\" in it (the impulse to spread over the pulse comes from the impulse model)");

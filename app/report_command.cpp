@@ -67,9 +67,9 @@ int run_report(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     // scenario's Δv corridor (or the paper's when it names none).
     uncertainty::McConfig cfg;
     cfg.trials = s.uncertainty->trials ? *s.uncertainty->trials : uncertainty::mc_defaults().trials;
-    scenario::CorridorDef with = scenario::paper_corridor();
+    scenario::CorridorSpec with = scenario::paper_corridor();
     if (s.uncertainty->corridor && s.uncertainty->corridor->model != scenario::CorridorModel::None) with = *s.uncertainty->corridor;
-    cfg.corridors = {scenario::CorridorDef{}, with};
+    cfg.corridors = {scenario::CorridorSpec{}, with};
     stage("the Monte Carlo, " + std::to_string(cfg.trials) + " trials per EDR and corridor");
     c.monte_carlo = uncertainty::run_monte_carlo(s, cfg);
   }
@@ -88,7 +88,7 @@ int run_report(const ReportOptions& o, std::ostream& out, std::ostream& err) {
     }
   }
   if (s.fit) {
-    const scenario::FitDef def = optimizer::fit_configuration(s, o.fit_variant);
+    const scenario::FitSpec def = optimizer::fit_configuration(s, o.fit_variant);
     optimizer::FitProblem problem = fit_problem_for(s, o.fit_variant, display, err);
     optimizer::FitProgress fit_progress;
     if (progress) {

@@ -32,8 +32,8 @@ ImpactInput iptm_input() {
   return in;
 }
 
-ImpactDef def_for(ImpactModel model, double friction_cap) {
-  ImpactDef def = crashfit::sim::impact_defaults();
+ImpactSpec def_for(ImpactModel model, double friction_cap) {
+  ImpactSpec def = crashfit::sim::impact_defaults();
   def.model = model;
   def.restitution = 0.15;
   def.impulse_ratio = 0.2;
@@ -43,7 +43,7 @@ ImpactDef def_for(ImpactModel model, double friction_cap) {
 
 void solve(benchmark::State& state, ImpactModel model, double friction_cap) {
   ImpactInput in = iptm_input();
-  const ImpactDef def = def_for(model, friction_cap);
+  const ImpactSpec def = def_for(model, friction_cap);
   for (auto _ : state) {
     benchmark::DoNotOptimize(in);  // the compiler may not assume the input is constant
     crashfit::sim::ImpactResult r = crashfit::sim::solve_impact(in, def);

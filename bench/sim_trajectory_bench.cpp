@@ -297,7 +297,7 @@ const Iptm& iptm() {
     Iptm c;
     c.s = crashfit::test::iptm_scenario();
     const sim::ImpactStage st = sim::run_impact_stage(c.s, sim::impact_stage_defaults());
-    auto run_of = [&](const scenario::VehicleDef& v, const sim::BodyState& pre, const sim::BodyImpact& post) {
+    auto run_of = [&](const scenario::VehicleSpec& v, const sim::BodyState& pre, const sim::BodyImpact& post) {
       const Vec2 v_B = crashfit::geom::to_B(pre.heading_rad, post.v_W_post_mps);
       return IptmRun{sim::trajectory_model_of(c.s, v),
                      sim::initial_state(pre.r_W_m, pre.heading_rad, v_B, post.yaw_rate_post_radps)};

@@ -40,7 +40,7 @@ BENCHMARK(BM_Baseline_Correct);
 
 void BM_Trial(benchmark::State& state) {
   const scenario::Scenario s = test::iptm_scenario();
-  const scenario::CorridorDef corridor = state.range(0) != 0 ? scenario::paper_corridor() : scenario::CorridorDef{};
+  const scenario::CorridorSpec corridor = state.range(0) != 0 ? scenario::paper_corridor() : scenario::CorridorSpec{};
   const uncertainty::Plan plan = uncertainty::make_plan(s, {corridor}, {}, edr::correction_defaults());
   std::uint64_t t = 0;
   for (auto _ : state) {
@@ -58,7 +58,7 @@ void BM_Run(benchmark::State& state) {
   uncertainty::McConfig cfg;
   cfg.trials = static_cast<std::uint64_t>(state.range(0));
   cfg.threads = static_cast<unsigned>(state.range(1));
-  cfg.corridors = {scenario::CorridorDef{}};
+  cfg.corridors = {scenario::CorridorSpec{}};
   for (auto _ : state) {
     uncertainty::McResult r = uncertainty::run_monte_carlo(s, cfg);
     benchmark::DoNotOptimize(r);

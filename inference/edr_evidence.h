@@ -1,6 +1,6 @@
 #pragma once
 // An EDR's Δv corrected to the CG as evidence of the simulated event (issue 15): the edr_dv target
-// (scenario/fit_def.h) compares the simulated Δv of the vehicle's CG with the EDR's reading
+// (scenario/fit.h) compares the simulated Δv of the vehicle's CG with the EDR's reading
 // corrected by eqs. (61)-(105) with the scenario's best values. When the target gives no
 // tolerance, each component's σ is the spread of that EDR's corrected Δv in the Monte Carlo of
 // the correction (uncertainty/monte_carlo.h, as `crashfit mc` runs it with its default corridor):

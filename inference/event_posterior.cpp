@@ -28,7 +28,7 @@ constexpr std::uint64_t kPriorDomain = 0x5052494F52ull;  // "PRIOR"
 
 // log p(x) of one parameter's prior up to a constant; −inf outside its support.
 double log_prior_of(const optimizer::Parameter& q, double x) {
-  const scenario::FitPriorDef& pr = q.def.prior;
+  const scenario::FitPriorSpec& pr = q.def.prior;
   const double lo = q.def.lower, hi = q.def.upper;
   if (!(x >= lo && x <= hi)) return -kInf;
   switch (pr.kind) {
@@ -49,7 +49,7 @@ double log_prior_of(const optimizer::Parameter& q, double x) {
 }
 
 double sample_prior_of(const optimizer::Parameter& q, uncertainty::Stream& g) {
-  const scenario::FitPriorDef& pr = q.def.prior;
+  const scenario::FitPriorSpec& pr = q.def.prior;
   const double lo = q.def.lower, hi = q.def.upper;
   switch (pr.kind) {
     case FitPriorKind::Uniform: return uncertainty::sample_uniform(g, lo, hi);
@@ -66,7 +66,7 @@ double sample_prior_of(const optimizer::Parameter& q, uncertainty::Stream& g) {
 }
 
 std::string prior_text(const optimizer::Parameter& q) {
-  const scenario::FitPriorDef& pr = q.def.prior;
+  const scenario::FitPriorSpec& pr = q.def.prior;
   switch (pr.kind) {
     case FitPriorKind::Uniform: return "uniform";
     case FitPriorKind::Normal: return "normal";
@@ -109,7 +109,7 @@ bool is_constant(const uncertainty::Summary& s) { return !(s.sd > 1e-9 * std::ma
 
 std::vector<DerivedName> derived_names(const optimizer::FitProblem& p) {
   std::vector<DerivedName> out;
-  const scenario::ImpactDef& imp = *p.base.impact;
+  const scenario::ImpactSpec& imp = *p.base.impact;
   std::vector<std::string> ids{imp.vehicle_1};
   if (!imp.object) ids.push_back(imp.vehicle_2);
   for (const std::string& id : ids) {

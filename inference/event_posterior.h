@@ -5,7 +5,7 @@
 //   p(θ | evidence) ∝ p(θ) · Π_i N(simulated_i(θ) − documented_i; 0, σ_i²)
 //
 // θ are the fit's free parameters (optimizer/fit_problem.h), each with its prior
-// (scenario::FitPriorDef: uniform over the bounds unless the file gives a normal truncated to them
+// (scenario::FitPriorSpec: uniform over the bounds unless the file gives a normal truncated to them
 // or a triangular on them). Each target's residual is Gaussian with σ its tolerance unless the
 // target states its own sigma (docs/scenario-format.md), so log p = log prior − ½ Σ z_i², with
 // z_i = (simulated − documented)/σ: the fit's objective with σ in place of the tolerance. The

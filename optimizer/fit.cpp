@@ -274,12 +274,12 @@ const char* undetermined_name(Undetermined u) {
   return "?";
 }
 
-scenario::FitDef fit_configuration(const scenario::Scenario& s, const std::string& variant) {
+scenario::FitSpec fit_configuration(const scenario::Scenario& s, const std::string& variant) {
   if (!s.fit) {
     throw InputError({s.file, 0, "fit"}, "missing table: `crashfit fit` needs a [fit] section with [[fit.parameters]] and "
                                          "[[fit.targets]] (docs/scenario-format.md)");
   }
-  scenario::FitDef f = *s.fit;
+  scenario::FitSpec f = *s.fit;
   if (variant.empty()) return f;
   std::string names;
   for (const auto& v : s.fit->variants) {
@@ -299,7 +299,7 @@ scenario::FitDef fit_configuration(const scenario::Scenario& s, const std::strin
                                              : "expected one of " + names));
 }
 
-FitOptions fit_options(const scenario::FitDef& def) {
+FitOptions fit_options(const scenario::FitSpec& def) {
   FitOptions o = fit_options_defaults();
   if (def.global) o.global = *def.global;
   if (def.local) o.local = *def.local;

@@ -26,7 +26,7 @@
 #include <vector>
 
 #include "optimizer/fit_problem.h"
-#include "scenario/fit_def.h"
+#include "scenario/fit.h"
 
 namespace crashfit::optimizer {
 
@@ -106,11 +106,11 @@ FitOptions fit_options_defaults();
 
 // The configuration to run: the scenario's [fit] as written (variant empty), or with the
 // parameters and targets of [fit.variants.NAME] added (its description replaces [fit]'s, and
-// FitDef::variant names it). Throws InputError (at [fit]) for a variant the scenario does not have.
-scenario::FitDef fit_configuration(const scenario::Scenario& s, const std::string& variant);
+// FitSpec::variant names it). Throws InputError (at [fit]) for a variant the scenario does not have.
+scenario::FitSpec fit_configuration(const scenario::Scenario& s, const std::string& variant);
 
 // The defaults overridden by the [fit] settings that are given.
-FitOptions fit_options(const scenario::FitDef& def);
+FitOptions fit_options(const scenario::FitSpec& def);
 
 // One evaluation of the objective, in the order evaluated.
 struct TracePoint {

@@ -115,7 +115,7 @@ Residual residual(std::string name, double simulated, double documented, double 
 }
 
 // The likelihood's σ of one residual: the target's sigma key for that component, else its tolerance.
-double likelihood_sigma(const scenario::FitTargetDef& d, const Residual& r) {
+double likelihood_sigma(const scenario::FitTargetSpec& d, const Residual& r) {
   const std::optional<double>* s = &d.sigma;
   if (d.kind == FitTargetKind::Rest) {
     s = r.name == "position"       ? &d.sigma_position_m
@@ -126,7 +126,7 @@ double likelihood_sigma(const scenario::FitTargetDef& d, const Residual& r) {
   return *s ? **s : r.tolerance;
 }
 
-std::string edr_ids(const scenario::VehicleDef& v) {
+std::string edr_ids(const scenario::VehicleSpec& v) {
   std::string out;
   for (const auto& e : v.edrs) out += (out.empty() ? "\"" : ", \"") + e.id + "\"";
   return out.empty() ? "none: the vehicle has no [[vehicles.edrs]]" : out;
@@ -148,7 +148,7 @@ double distance_to_path(const std::vector<sim::PathSample>& path, const Vec2& p)
 
 }  // namespace
 
-FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitDef& fit) {
+FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitSpec& fit) {
   FitProblem p;
   p.base = s;
   p.variant = fit.variant;
@@ -355,7 +355,7 @@ FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitDef&
         break;
       case FitTargetKind::EdrDv: {
         if (d.edr.empty()) throw InputError(at(b, d.where, "edr"), "missing key: an edr_dv target needs edr = \"<id>\", one of " + edr_ids(v));
-        const scenario::EdrDef* edr = nullptr;
+        const scenario::EdrSpec* edr = nullptr;
         for (const auto& e : v.edrs)
           if (e.id == d.edr) edr = &e;
         if (edr == nullptr) {
@@ -398,18 +398,18 @@ FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitDef&
 scenario::Scenario apply_parameters(const FitProblem& p, const std::vector<double>& x) {
   assert(x.size() == p.parameters.size());
   scenario::Scenario s = p.base;
-  scenario::ImpactDef& imp = *s.impact;
+  scenario::ImpactSpec& imp = *s.impact;
   for (std::size_t i = 0; i < x.size(); ++i) {
     const Parameter& q = p.parameters[i];
     const double v = x[i];
     switch (q.def.kind) {
       case FitParameterKind::Speed: {
-        scenario::MotionDef& m = q.motion == 1 ? *imp.motion_1 : *imp.motion_2;
+        scenario::MotionSpec& m = q.motion == 1 ? *imp.motion_1 : *imp.motion_2;
         m.v_W_mps = v * geom::direction(m.heading_rad);
         break;
       }
       case FitParameterKind::Heading: {
-        scenario::MotionDef& m = q.motion == 1 ? *imp.motion_1 : *imp.motion_2;
+        scenario::MotionSpec& m = q.motion == 1 ? *imp.motion_1 : *imp.motion_2;
         m.v_W_mps = geom::rotate(geom::rot(v - m.heading_rad), m.v_W_mps);
         m.heading_rad = v;
         break;
@@ -425,7 +425,7 @@ scenario::Scenario apply_parameters(const FitProblem& p, const std::vector<doubl
         auto& wheels = *s.vehicles[static_cast<std::size_t>(q.vehicle_index)].wheels;
         const bool front = q.def.wheel == scenario::kFitFrontWheels;
         for (int i = front ? 0 : q.def.wheel; i <= (front ? 1 : q.def.wheel); ++i) {
-          scenario::WheelDef& w = wheels[static_cast<std::size_t>(i)];
+          scenario::WheelSpec& w = wheels[static_cast<std::size_t>(i)];
           if (q.def.kind == FitParameterKind::Steer) {
             w.steer_rad = v;
           } else {
@@ -453,7 +453,7 @@ Evaluation evaluate_targets(const FitProblem& p, const sim::EventResult& e) {
     te.name = t.name;
     const std::size_t k = static_cast<std::size_t>(t.role - 1);
     const sim::TrajectoryResult& tr = e.vehicles[k].trajectory;
-    const scenario::FitTargetDef& d = t.def;
+    const scenario::FitTargetSpec& d = t.def;
     switch (d.kind) {
       case FitTargetKind::Rest: {
         const scenario::RestEvidence& r = p.base.evidence.rests[static_cast<std::size_t>(t.rest_index)];

@@ -1,6 +1,6 @@
 #pragma once
 // The fit as a function of its free parameters: a parameter vector applied to a copy of the
-// scenario (each kind of parameter sets one field, scenario/fit_def.h), the event simulated
+// scenario (each kind of parameter sets one field, scenario/fit.h), the event simulated
 // (sim::simulate_event) and the targets' residuals, each scaled by its tolerance. The objective
 // is the sum of the squared scaled residuals, so a target met to within its tolerance contributes
 // at most 1, and objective <= best + 1 is the region a profile scans (optimizer/fit.h).
@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "scenario/fit_def.h"
+#include "scenario/fit.h"
 #include "scenario/scenario.h"
 #include "sim/event.h"
 #include "units/units.h"
@@ -26,7 +26,7 @@ using Vec2 = Eigen::Vector2d;
 
 // A free parameter, checked against its scenario.
 struct Parameter {
-  scenario::FitParameterDef def;
+  scenario::FitParameterSpec def;
   std::string name;            // e.g. "buick.speed", "chevy.rear_right.brake", "impact.restitution"
   units::Dimension dimension;  // for display
   int vehicle_index = -1;      // into Scenario::vehicles (Speed, Heading, Brake, Steer)
@@ -36,7 +36,7 @@ struct Parameter {
 
 // A target, checked against its scenario.
 struct Target {
-  scenario::FitTargetDef def;
+  scenario::FitTargetSpec def;
   std::string name;     // e.g. "chevy.rest", "chevy.impact_point"
   int role = 0;         // 1 or 2: the target's vehicle is impact.vehicle_1 or impact.vehicle_2
   int rest_index = -1;  // Rest: the vehicle's first documented rest, index into base.evidence.rests
@@ -66,7 +66,7 @@ struct FitProblem {
 // crush profile to give its direction; no targets; a target without its tolerance (or with one
 // that is not > 0), an unknown crush label, a rest target for a vehicle without a documented rest,
 // a bound target without limits.
-FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitDef& fit);
+FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitSpec& fit);
 
 // The scenario with the parameter values x (SI, in the order of problem.parameters) applied:
 //   Speed: v_W = x·(cos ψ, sin ψ) of the vehicle's motion (along its heading, no sideslip);

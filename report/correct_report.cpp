@@ -85,7 +85,7 @@ std::string correct_table(const scenario::Scenario& s, const edr::ScenarioCorrec
   out += "crashfit correct: " + s.name + " (" + s.file + ")\n";
   out += "Paper's closed-form correction of off-axis EDR Δv to the CG (Scurlock, Rich & Poe, eqs. 61-105).\n\n";
 
-  const scenario::ImpactDef& imp = *s.impact;
+  const scenario::ImpactSpec& imp = *s.impact;
   {
     Table t{{"vehicle", "role", "weight (" + d.unit(Dimension::Force) + ")", "yaw inertia (" + d.unit(Dimension::YawInertia) + ")",
              "k (" + L + ")", "impulse centroid (" + L + ")", "inertia source"},
@@ -224,7 +224,7 @@ std::string correct_table(const scenario::Scenario& s, const edr::ScenarioCorrec
 nlohmann::json correct_json(const scenario::Scenario& s, const edr::ScenarioCorrection& c,
                             const edr::CorrectionDef& def, const std::string& version) {
   using nlohmann::json;
-  const scenario::ImpactDef& imp = *s.impact;
+  const scenario::ImpactSpec& imp = *s.impact;
   json j = provenance_json(version, s.name, s.file);
   j["correction_thresholds"] = {{"singular_det_R", def.singular_det_R}, {"warn_det_R", def.warn_det_R}};
   json vehicles = json::array();

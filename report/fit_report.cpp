@@ -63,7 +63,7 @@ std::string parameter_value(const optimizer::Parameter& q, units::DisplaySystem 
 std::vector<CrossCheckRow> fit_cross_check(const scenario::Scenario& fitted, const sim::EventResult& e) {
   std::vector<CrossCheckRow> rows;
   if (e.impact.result.status != sim::ImpactStatus::Ok) return rows;
-  const scenario::VehicleDef* vehicles[] = {e.impact.vehicle_1, e.impact.vehicle_2};
+  const scenario::VehicleSpec* vehicles[] = {e.impact.vehicle_1, e.impact.vehicle_2};
   const sim::BodyImpact* body[] = {&e.impact.result.body_1, &e.impact.result.body_2};
   std::optional<edr::ScenarioCorrection> corr;
   const int count = sim::vehicle_count(e.impact);
@@ -72,7 +72,7 @@ std::vector<CrossCheckRow> fit_cross_check(const scenario::Scenario& fitted, con
   // The paper's EDR correction is a two-vehicle model: no EDR cross-check after an object impact.
   if (any_edr && e.impact.object == nullptr) corr = edr::correct_scenario(fitted, std::nullopt, edr::correction_defaults());
   for (int k = 0; k < count; ++k) {
-    const scenario::VehicleDef& v = *vehicles[k];
+    const scenario::VehicleSpec& v = *vehicles[k];
     if (corr) {
       for (const auto& c : corr->edrs) {
         if (c.vehicle != &v && c.vehicle->id != v.id) continue;

@@ -45,7 +45,7 @@ std::string impact_tables(const sim::ImpactStage& st, const Display& d) {
             {false, false, false, true, true, true, true, false, true, true}};
     const sim::BodyState* pre[] = {&st.input.state_1, &st.input.state_2};
     const sim::BodyImpact* b[] = {&r.body_1, &r.body_2};
-    const scenario::VehicleDef* v[] = {st.vehicle_1, st.vehicle_2};
+    const scenario::VehicleSpec* v[] = {st.vehicle_1, st.vehicle_2};
     for (int k = 0; k < sim::vehicle_count(st); ++k) {
       t.rows.push_back({v[k]->id, d.vec(pre[k]->v_W_mps, Dimension::Speed, 2), d.vec(b[k]->dv_B_mps, Dimension::Speed, 2),
                         d.num(b[k]->dv_B_mps.norm(), Dimension::Speed, 2), d.num(b[k]->dyaw_rate_radps, Dimension::AngularRate, 1),

@@ -9,7 +9,7 @@ namespace crashfit::report::html {
 
 namespace {
 
-std::string wheel_modes(const scenario::VehicleDef& v) {
+std::string wheel_modes(const scenario::VehicleSpec& v) {
   if (!v.wheels) return "not documented";
   std::string out;
   for (std::size_t i = 0; i < v.wheels->size(); ++i) {
@@ -73,7 +73,7 @@ std::string reconstruction_block(const CaseResults& c, const Display& d) {
     const std::string V = d.unit(Dimension::Speed);
     std::string dv;
     const sim::BodyImpact* b[] = {&st.result.body_1, &st.result.body_2};
-    const scenario::VehicleDef* veh[] = {st.vehicle_1, st.vehicle_2};
+    const scenario::VehicleSpec* veh[] = {st.vehicle_1, st.vehicle_2};
     for (int k = 0; k < sim::vehicle_count(st); ++k) {
       dv += std::string(k ? "; " : "") + xml_escape(veh[k]->id) + " " + d.vec(b[k]->dv_B_mps, Dimension::Speed, 2) + " " + V +
             " (|Δv| " + d.num(b[k]->dv_B_mps.norm(), Dimension::Speed, 2) + " " + V + ")";

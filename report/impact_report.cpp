@@ -27,7 +27,7 @@ std::string model_name(sim::ImpactModel m) {
 }
 
 const sim::BodyImpact& body(const sim::ImpactStage& st, int k) { return k == 0 ? st.result.body_1 : st.result.body_2; }
-const scenario::VehicleDef& vehicle_k(const sim::ImpactStage& st, int k) { return k == 0 ? *st.vehicle_1 : *st.vehicle_2; }
+const scenario::VehicleSpec& vehicle_k(const sim::ImpactStage& st, int k) { return k == 0 ? *st.vehicle_1 : *st.vehicle_2; }
 
 std::string object_kind(scenario::FixedObjectKind k) {
   switch (k) {

@@ -53,7 +53,7 @@ std::string min_max(const Display& d, const RunResult& run, int q) {
   return best + " [" + fixed(d.conv(st.min, dim), dec) + ", " + fixed(d.conv(st.max, dim), dec) + "]";
 }
 
-std::string corridor_text(const scenario::CorridorDef& c, const Display& d) {
+std::string corridor_text(const scenario::CorridorSpec& c, const Display& d) {
   using scenario::CorridorModel;
   if (c.model == CorridorModel::None) return "none (the readings as recorded)";
   auto speed = [&](double si) {

@@ -29,7 +29,7 @@ nlohmann::json quantity_json(const inference::QuantityResult& q, const optimizer
   if (param != nullptr) {
     prior["lower"] = param->def.lower;
     prior["upper"] = param->def.upper;
-    const scenario::FitPriorDef& pr = param->def.prior;
+    const scenario::FitPriorSpec& pr = param->def.prior;
     if (pr.kind == scenario::FitPriorKind::Normal) {
       prior["mean"] = pr.mean;
       prior["sd"] = pr.sd;

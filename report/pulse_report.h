@@ -19,8 +19,8 @@ namespace crashfit::report {
 
 // What the pulse was analysed with, and the closed form beside it.
 struct PulseContext {
-  const scenario::VehicleDef* vehicle = nullptr;
-  const scenario::EdrDef* edr = nullptr;
+  const scenario::VehicleSpec* vehicle = nullptr;
+  const scenario::EdrSpec* edr = nullptr;
   double mounting_yaw_rad = 0.0;
   bool mounting_from_scenario = false;  // false: the module axes were taken as the vehicle's
   edr::PulseDef def;
@@ -45,12 +45,12 @@ std::string pulse_svg(const PulseContext& c, const edr::PulseAnalysis& a, units:
 
 // The approximation-error sweep of one vehicle's EDRs.
 struct ApproximationErrorCurve {
-  const scenario::EdrDef* edr = nullptr;
+  const scenario::EdrSpec* edr = nullptr;
   sim::ApproximationErrorSweep sweep;
 };
 struct ApproximationErrorContext {
-  const scenario::VehicleDef* vehicle = nullptr;
-  const scenario::EdrDef* edr = nullptr;  // the one asked for (--edr): drawn bold, its share in %
+  const scenario::VehicleSpec* vehicle = nullptr;
+  const scenario::EdrSpec* edr = nullptr;  // the one asked for (--edr): drawn bold, its share in %
   std::vector<ApproximationErrorCurve> curves;  // every EDR of the vehicle, same durations
   sim::FiniteImpactDef def;                      // shape and samples per pulse
   // The rotation during the pulse measured on the vehicle (scenario [[evidence.yaw_rate]]

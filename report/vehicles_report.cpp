@@ -157,7 +157,7 @@ nlohmann::json inertia_accuracy_json(const vehicle::InertiaAccuracy& a, const st
           {"macinnis_test", error_json(a.macinnis_test)}, {"fitted", fitted}};
 }
 
-std::string spec_provenance_text(const scenario::VehicleDef& v) {
+std::string spec_provenance_text(const scenario::VehicleSpec& v) {
   if (!v.spec) return "";
   const scenario::SpecProvenance& p = *v.spec;
   std::string out = "spec " + p.id + " (" + p.entry + ") of " + p.source + ", " + p.table + ": " +
@@ -166,7 +166,7 @@ std::string spec_provenance_text(const scenario::VehicleDef& v) {
   return out;
 }
 
-nlohmann::json spec_provenance_json(const scenario::VehicleDef& v) {
+nlohmann::json spec_provenance_json(const scenario::VehicleSpec& v) {
   if (!v.spec) return nullptr;
   const scenario::SpecProvenance& p = *v.spec;
   return {{"id", p.id},          {"entry", p.entry}, {"source", p.source}, {"table", p.table},

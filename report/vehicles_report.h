@@ -29,9 +29,9 @@ nlohmann::json inertia_accuracy_json(const vehicle::InertiaAccuracy& a, const st
 // Where a vehicle's values came from: "spec V162 (1988 Ford Taurus, 4S, no occupants) of <source>,
 // <table file>: mass, length, ... from the entry; yaw_inertia from the file in place of the
 // entry's". Empty for a vehicle that names no entry.
-std::string spec_provenance_text(const scenario::VehicleDef& v);
+std::string spec_provenance_text(const scenario::VehicleSpec& v);
 
 // The same as JSON ({id, entry, source, table, from_entry, from_file}); null without `spec`.
-nlohmann::json spec_provenance_json(const scenario::VehicleDef& v);
+nlohmann::json spec_provenance_json(const scenario::VehicleSpec& v);
 
 }  // namespace crashfit::report

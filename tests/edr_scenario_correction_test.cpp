@@ -106,7 +106,7 @@ TEST(ScenarioCorrection, EdrOnVehicle2SwapsRoles) {
 
   auto& buick = s.vehicles[1];
   const double k2_sq = *buick.yaw_inertia_kgm2 / buick.mass_kg;
-  scenario::EdrDef e;
+  scenario::EdrSpec e;
   e.id = "BUICK-ACM";
   e.r_BA_m = Vec2(1.0 * kFt, -0.4 * kFt);
   e.dv_A_B_mps = reading_at(chevy.dv_2_mps, s.impact->r_2P_m, e.r_BA_m, k2_sq);

@@ -22,8 +22,8 @@ using scenario::FitTargetKind;
 
 using crashfit::test::kMph;
 
-scenario::FitParameterDef speed_parameter(double lower, double upper) {
-  scenario::FitParameterDef d;
+scenario::FitParameterSpec speed_parameter(double lower, double upper) {
+  scenario::FitParameterSpec d;
   d.kind = FitParameterKind::Speed;
   d.vehicle = "buick";
   d.initial = 0.5 * (lower + upper);
@@ -32,8 +32,8 @@ scenario::FitParameterDef speed_parameter(double lower, double upper) {
   return d;
 }
 
-scenario::FitTargetDef recorded_speed(double v_mps, double tolerance_mps) {
-  scenario::FitTargetDef t;
+scenario::FitTargetSpec recorded_speed(double v_mps, double tolerance_mps) {
+  scenario::FitTargetSpec t;
   t.kind = FitTargetKind::Speed;
   t.vehicle = "buick";
   t.speed_mps = v_mps;
@@ -41,9 +41,9 @@ scenario::FitTargetDef recorded_speed(double v_mps, double tolerance_mps) {
   return t;
 }
 
-optimizer::FitProblem problem_of(const std::vector<scenario::FitParameterDef>& params,
-                                 const std::vector<scenario::FitTargetDef>& targets) {
-  scenario::FitDef f;
+optimizer::FitProblem problem_of(const std::vector<scenario::FitParameterSpec>& params,
+                                 const std::vector<scenario::FitTargetSpec>& targets) {
+  scenario::FitSpec f;
   f.parameters = params;
   f.targets = targets;
   return optimizer::make_fit_problem(test::iptm_scenario(), f);
@@ -75,8 +75,8 @@ void expect_conjugate(const EventPosterior& r, double mean, double sd) {
   EXPECT_NEAR(s.sd / sd, 1.0, 0.15);  // measured 0.974 (tolerance) and 1.019 (sigma) at 3200 draws
 }
 
-scenario::FitParameterDef normal_prior_speed() {
-  scenario::FitParameterDef q = speed_parameter(3.0, 20.0);
+scenario::FitParameterSpec normal_prior_speed() {
+  scenario::FitParameterSpec q = speed_parameter(3.0, 20.0);
   q.prior.kind = scenario::FitPriorKind::Normal;
   q.prior.mean = 11.0;
   q.prior.sd = 1.0;
@@ -103,7 +103,7 @@ TEST(EventPosterior, NormalPriorAndRecordedSpeedGiveTheConjugatePosterior) {
 }
 
 TEST(EventPosterior, ATargetsSigmaReplacesItsTolerance) {
-  scenario::FitTargetDef t = recorded_speed(12.5, 0.5);
+  scenario::FitTargetSpec t = recorded_speed(12.5, 0.5);
   t.sigma = 1.0;  // the likelihood's σ: 1/s² = 1 + 1, μ = (11 + 12.5)/2
   const optimizer::FitProblem p = problem_of({normal_prior_speed()}, {t});
   expect_conjugate(run(p, 3200, 100, 2), 11.75, std::sqrt(0.5));
@@ -113,7 +113,7 @@ TEST(EventPosterior, FailedSimulationsAreCountedAndExcluded) {
   // An impact point shifted up to 3 m along the Chevy's right side: beyond its body the impact
   // stage refuses the point (sim/impact_stage.h), so that part of the box has no posterior mass
   // and its evaluations are counted, never fatal.
-  scenario::FitParameterDef offset;
+  scenario::FitParameterSpec offset;
   offset.kind = FitParameterKind::ImpactOffset;
   offset.crush = "contact damage only";
   offset.initial = 0.0;
@@ -171,7 +171,7 @@ TEST(EventPosterior, TheProbabilityOfAStatementIsTheShareOfDraws) {
 }
 
 TEST(EventPosterior, PriorsHaveTheirLogDensity) {
-  scenario::FitParameterDef q = speed_parameter(5.0, 20.0);
+  scenario::FitParameterSpec q = speed_parameter(5.0, 20.0);
   q.prior.kind = scenario::FitPriorKind::Triangular;
   q.prior.mode = 10.0;
   q.prior.source = "test";
@@ -198,16 +198,16 @@ namespace inference_event_posterior_test {
 // 15 %.
 TEST(EventPosterior, AnEstimatedYawInertiaHasTheMeasuredSpreadAsItsPrior) {
   scenario::Scenario s = test::iptm_scenario();
-  scenario::VehicleDef& chevy = s.vehicles[0].id == "chevy" ? s.vehicles[0] : s.vehicles[1];
+  scenario::VehicleSpec& chevy = s.vehicles[0].id == "chevy" ? s.vehicles[0] : s.vehicles[1];
   chevy.yaw_inertia_kgm2.reset();  // yaw_inertia = "estimate"
   const double est = vehicle::yaw_inertia(chevy).value_kgm2;
-  scenario::FitParameterDef inertia;
+  scenario::FitParameterSpec inertia;
   inertia.kind = FitParameterKind::YawInertia;
   inertia.vehicle = "chevy";
   inertia.initial = est;
   inertia.lower = 0.7 * est;  // ±3.8 sd: the truncation moves the mean and sd by < 1e-3
   inertia.upper = 1.3 * est;
-  scenario::FitDef f;
+  scenario::FitSpec f;
   f.parameters = {speed_parameter(5.0, 20.0), inertia};
   f.targets = {recorded_speed(12.5, 1.0)};
   const optimizer::FitProblem p = optimizer::make_fit_problem(s, f);

@@ -24,9 +24,9 @@ using scenario::FitTargetKind;
 using crashfit::test::kFt, crashfit::test::kIn, crashfit::test::kDeg, crashfit::test::kMph;
 
 optimizer::FitProblem tbone() {
-  scenario::FitDef f;
+  scenario::FitSpec f;
   const auto param = [](FitParameterKind k, const char* vehicle, double lo, double hi) {
-    scenario::FitParameterDef d;
+    scenario::FitParameterSpec d;
     d.kind = k;
     d.vehicle = vehicle;
     d.lower = lo;
@@ -36,15 +36,15 @@ optimizer::FitProblem tbone() {
   };
   f.parameters.push_back(param(FitParameterKind::Speed, "buick", 20 * kMph, 34 * kMph));
   f.parameters.push_back(param(FitParameterKind::RoadFriction, "", 0.6, 0.9));
-  scenario::FitParameterDef offset = param(FitParameterKind::ImpactOffset, "", -4.6 * kIn, 4.6 * kIn);
+  scenario::FitParameterSpec offset = param(FitParameterKind::ImpactOffset, "", -4.6 * kIn, 4.6 * kIn);
   offset.crush = "contact damage only";
   f.parameters.push_back(offset);
-  scenario::FitTargetDef rest;
+  scenario::FitTargetSpec rest;
   rest.kind = FitTargetKind::Rest;
   rest.vehicle = "chevy";
   rest.tolerance_displacement_m = 1 * kFt;
   rest.tolerance_rotation_rad = 5 * kDeg;
-  scenario::FitTargetDef point;
+  scenario::FitTargetSpec point;
   point.kind = FitTargetKind::ImpactPoint;
   point.vehicle = "chevy";
   point.crush = "contact damage only";
@@ -53,7 +53,7 @@ optimizer::FitProblem tbone() {
   // A recorded pre-crash speed (an EDR's pre-crash data) ± 2 mph: with it the three unknowns are
   // identified (speed, then the friction from the displacement, the offset from the impact point
   // and the rotation), so the posterior is compact and the sampler converges within the budget.
-  scenario::FitTargetDef speed;
+  scenario::FitTargetSpec speed;
   speed.kind = FitTargetKind::Speed;
   speed.vehicle = "buick";
   speed.speed_mps = 27 * kMph;

@@ -23,13 +23,13 @@ using crashfit::test::kMph, crashfit::test::kFt, crashfit::test::kIn, crashfit::
 scenario::Scenario iptm() { return scenario::load_scenario_file(test::kIptm); }
 
 // A free parameter at line 7 of the file.
-scenario::FitParameterDef param(FitParameterKind kind, const std::string& vehicle, double initial, double lower, double upper,
+scenario::FitParameterSpec param(FitParameterKind kind, const std::string& vehicle, double initial, double lower, double upper,
                                 int wheel = -1) {
   return test::fit_parameter(kind, vehicle, initial, lower, upper, wheel, {"", 7, "fit.parameters[0]"});
 }
 
-scenario::FitTargetDef partial_rest() {
-  scenario::FitTargetDef t;
+scenario::FitTargetSpec partial_rest() {
+  scenario::FitTargetSpec t;
   t.kind = FitTargetKind::Rest;
   t.vehicle = "chevy";
   t.tolerance_displacement_m = 1 * kFt;
@@ -38,8 +38,8 @@ scenario::FitTargetDef partial_rest() {
   return t;
 }
 
-scenario::FitDef speed_fit() {
-  scenario::FitDef f;
+scenario::FitSpec speed_fit() {
+  scenario::FitSpec f;
   f.where = {"", 3, "fit"};
   f.parameters.push_back(param(FitParameterKind::Speed, "buick", 20 * kMph, 10 * kMph, 50 * kMph));
   f.targets.push_back(partial_rest());
@@ -47,7 +47,7 @@ scenario::FitDef speed_fit() {
 }
 
 // The InputError's message and location (file:line:key) for a bad fit.
-std::string error_of(const scenario::Scenario& s, const scenario::FitDef& f) {
+std::string error_of(const scenario::Scenario& s, const scenario::FitSpec& f) {
   try {
     make_fit_problem(s, f);
   } catch (const InputError& e) {
@@ -58,7 +58,7 @@ std::string error_of(const scenario::Scenario& s, const scenario::FitDef& f) {
 
 TEST(FitProblem, EachParameterSetsItsField) {
   const auto s = iptm();
-  scenario::FitDef f = speed_fit();
+  scenario::FitSpec f = speed_fit();
   f.parameters.push_back(param(FitParameterKind::Heading, "buick", -90 * kDeg, -100 * kDeg, -80 * kDeg));
   f.parameters.push_back(param(FitParameterKind::ContactAngle, "", -90 * kDeg, -120 * kDeg, -60 * kDeg));
   f.parameters.push_back(param(FitParameterKind::Restitution, "", 0.15, 0.05, 0.25));
@@ -102,7 +102,7 @@ TEST(FitProblem, EachParameterSetsItsField) {
 // closed forms in tests/sim_trajectory_test.cpp.)
 TEST(FitProblem, RestResidualsAreScaledDifferences) {
   const auto s = iptm();
-  scenario::FitDef f = speed_fit();
+  scenario::FitSpec f = speed_fit();
   f.parameters[0].initial = 27 * kMph;
   const FitProblem p = make_fit_problem(s, f);
   const Evaluation e = evaluate(p, initial_values(p));
@@ -128,7 +128,7 @@ TEST(FitProblem, RestResidualsAreScaledDifferences) {
 // 6.03 in forward zeroes the x residual.
 TEST(FitProblem, ImpactPointResidualAgainstTheCrushCentroid) {
   const auto s = iptm();
-  scenario::FitDef f;
+  scenario::FitSpec f;
   auto off = param(FitParameterKind::ImpactOffset, "", 0.0, -0.3, 0.3);
   off.crush = "contact damage only";
   f.parameters.push_back(off);
@@ -146,9 +146,9 @@ TEST(FitProblem, ImpactPointResidualAgainstTheCrushCentroid) {
 // A bound target is zero inside its limits and the distance outside them over the tolerance.
 TEST(FitProblem, BoundTarget) {
   const auto s = iptm();
-  scenario::FitDef f = speed_fit();
+  scenario::FitSpec f = speed_fit();
   f.targets.clear();
-  scenario::FitTargetDef b;
+  scenario::FitTargetSpec b;
   b.kind = FitTargetKind::Bound;
   b.vehicle = "buick";
   b.quantity = scenario::FitBoundQuantity::ImpactSpeed;
@@ -165,7 +165,7 @@ TEST(FitProblem, BoundTarget) {
 // A failing simulation is an evaluation that is not ok, with the reason; never an exception.
 TEST(FitProblem, FailingSimulationIsNotOkAndDoesNotThrow) {
   const auto s = iptm();
-  scenario::FitDef f = speed_fit();
+  scenario::FitSpec f = speed_fit();
   f.parameters.push_back(param(FitParameterKind::ContactAngle, "", -90 * kDeg, -180 * kDeg, 180 * kDeg));
   const FitProblem p = make_fit_problem(s, f);
   // A normal along the chevy's +y: the buick moving towards −y separates at P (v_rel·n > 0).
@@ -177,7 +177,7 @@ TEST(FitProblem, FailingSimulationIsNotOkAndDoesNotThrow) {
 TEST(FitProblem, BadInputIsAnInputErrorNamingTheEntry) {
   auto s = iptm();
   {
-    scenario::FitDef f = speed_fit();
+    scenario::FitSpec f = speed_fit();
     f.parameters.clear();
     const std::string m = error_of(s, f);
     EXPECT_NE(m.find("fit"), std::string::npos) << m;
@@ -185,7 +185,7 @@ TEST(FitProblem, BadInputIsAnInputErrorNamingTheEntry) {
     EXPECT_NE(m.find(":3:"), std::string::npos) << m;
   }
   {
-    scenario::FitDef f = speed_fit();
+    scenario::FitSpec f = speed_fit();
     f.parameters[0].initial = 60 * kMph;
     const std::string m = error_of(s, f);
     EXPECT_NE(m.find("fit.parameters[0].initial"), std::string::npos) << m;
@@ -193,53 +193,53 @@ TEST(FitProblem, BadInputIsAnInputErrorNamingTheEntry) {
     EXPECT_NE(m.find(":7:"), std::string::npos) << m;
   }
   {
-    scenario::FitDef f = speed_fit();
+    scenario::FitSpec f = speed_fit();
     f.parameters[0].lower = 50 * kMph;
     f.parameters[0].upper = 10 * kMph;
     EXPECT_NE(error_of(s, f).find("lower < upper"), std::string::npos);
   }
   {
-    scenario::FitDef f = speed_fit();
+    scenario::FitSpec f = speed_fit();
     f.targets[0].tolerance_rotation_rad.reset();
     const std::string m = error_of(s, f);
     EXPECT_NE(m.find("fit.targets[0].tolerance_rotation"), std::string::npos) << m;
     EXPECT_NE(m.find("missing tolerance"), std::string::npos) << m;
   }
   {
-    scenario::FitDef f = speed_fit();
+    scenario::FitSpec f = speed_fit();
     f.targets[0].tolerance_displacement_m = -1.0;
     EXPECT_NE(error_of(s, f).find("> 0"), std::string::npos);
   }
   {
-    scenario::FitDef f = speed_fit();
+    scenario::FitSpec f = speed_fit();
     f.parameters[0].vehicle = "buik";
     const std::string m = error_of(s, f);
     EXPECT_NE(m.find("unknown vehicle \"buik\""), std::string::npos) << m;
     EXPECT_NE(m.find("fit.parameters[0].vehicle"), std::string::npos) << m;
   }
   {
-    scenario::FitDef f = speed_fit();
+    scenario::FitSpec f = speed_fit();
     f.parameters.push_back(param(FitParameterKind::Brake, "chevy", 0.5, 0.0, 1.0, 7));
     EXPECT_NE(error_of(s, f).find("wheel"), std::string::npos);
   }
   {
-    scenario::FitDef f = speed_fit();
+    scenario::FitSpec f = speed_fit();
     f.targets.push_back(test::impact_point_target("chevy", "contact damage", 0.05));
     const std::string m = error_of(s, f);
     EXPECT_NE(m.find("unknown crush profile \"contact damage\""), std::string::npos) << m;
   }
   {
-    scenario::FitDef f = speed_fit();
+    scenario::FitSpec f = speed_fit();
     f.parameters.push_back(param(FitParameterKind::Speed, "buick", 20 * kMph, 10 * kMph, 50 * kMph));
     EXPECT_NE(error_of(s, f).find("listed twice"), std::string::npos);
   }
   {
-    scenario::FitDef f = speed_fit();
+    scenario::FitSpec f = speed_fit();
     f.targets[0].vehicle = "buick";  // no documented rest
     EXPECT_NE(error_of(s, f).find("no [[evidence.rest]]"), std::string::npos);
   }
   {
-    scenario::FitDef f = speed_fit();
+    scenario::FitSpec f = speed_fit();
     f.parameters.push_back(param(FitParameterKind::ImpactOffset, "", 0.0, -0.1, 0.1));  // no crush named
     f.parameters.back().crush = "";
     EXPECT_NE(error_of(s, f).find("crush"), std::string::npos);

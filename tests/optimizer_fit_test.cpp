@@ -24,8 +24,8 @@ using scenario::FitTargetKind;
 using crashfit::test::kMph, crashfit::test::kFt, crashfit::test::kIn, crashfit::test::kDeg;
 using test::fit_parameter;
 
-scenario::FitTargetDef full_rest(const std::string& vehicle) {
-  scenario::FitTargetDef t;
+scenario::FitTargetSpec full_rest(const std::string& vehicle) {
+  scenario::FitTargetSpec t;
   t.kind = FitTargetKind::Rest;
   t.vehicle = vehicle;
   t.tolerance_position_m = 1 * kFt;
@@ -98,8 +98,8 @@ Synthetic make_case(scenario::Side side, double profile_offset_m, double heading
 
 // Both speeds and the impact offset free, starting far away; the rest poses of both vehicles and
 // the crush centroid as targets.
-scenario::FitDef synthetic_fit(const Synthetic& c) {
-  scenario::FitDef f;
+scenario::FitSpec synthetic_fit(const Synthetic& c) {
+  scenario::FitSpec f;
   f.parameters.push_back(fit_parameter(FitParameterKind::Speed, "chevy", c.v1_mps + 12 * kMph, 0.0, 40 * kMph));
   f.parameters.push_back(fit_parameter(FitParameterKind::Speed, "buick", c.v2_mps - 15 * kMph, 0.0, 60 * kMph));
   auto off = fit_parameter(FitParameterKind::ImpactOffset, "", 0.25, -0.4, 0.4);
@@ -140,7 +140,7 @@ TEST(Fit, SyntheticPoleImpactRecoversTheSpeed) {
   ASSERT_EQ(s.evidence.rests.size(), 1u);  // one vehicle: the object is not run
   const scenario::RestEvidence& rest = s.evidence.rests[0];
 
-  scenario::FitDef f;
+  scenario::FitSpec f;
   f.parameters.push_back(fit_parameter(FitParameterKind::Speed, "car", 25 * kMph, 10 * kMph, 60 * kMph));
   f.targets.push_back(full_rest("car"));
   f.max_evaluations = 300;
@@ -155,7 +155,7 @@ TEST(Fit, SyntheticPoleImpactRecoversTheSpeed) {
   EXPECT_LT(res.best.objective, 1e-3);
 
   // A vehicle the impact does not have is refused, naming the object.
-  scenario::FitDef g = f;
+  scenario::FitSpec g = f;
   g.parameters[0].vehicle = "truck";
   EXPECT_THROW(make_fit_problem(s, g), InputError);
 }
@@ -177,7 +177,7 @@ TEST(Fit, SyntheticBarrierImpactRecoversSpeedAndImpactPoint) {
   add_simulated_rests(s);
   ASSERT_EQ(s.evidence.rests.size(), 1u);
 
-  scenario::FitDef f;
+  scenario::FitSpec f;
   f.parameters.push_back(fit_parameter(FitParameterKind::Speed, "car", 25 * kMph, 10 * kMph, 60 * kMph));
   auto off = fit_parameter(FitParameterKind::ImpactOffset, "", 0.15, -0.2, 0.2);
   off.crush = "front";
@@ -221,9 +221,9 @@ TEST(Fit, SyntheticRearEndRecoversTheSpeeds) {
 // and the fit still finishes at an angle that closes.
 TEST(Fit, FailingSimulationsArePenalisedAndCounted) {
   auto s = test::iptm_scenario();
-  scenario::FitDef f;
+  scenario::FitSpec f;
   f.parameters.push_back(fit_parameter(FitParameterKind::ContactAngle, "", -60 * kDeg, -170 * kDeg, 40 * kDeg));
-  scenario::FitTargetDef rest;
+  scenario::FitTargetSpec rest;
   rest.kind = FitTargetKind::Rest;
   rest.vehicle = "chevy";
   rest.tolerance_displacement_m = 1 * kFt;
@@ -257,7 +257,7 @@ TEST(Fit, CvodeFailuresInsideAFitAreCountedAndTheFitFinishes) {
   Synthetic c = make_case(scenario::Side::Right, -1.5, -90 * kDeg, -90 * kDeg, Vec2(84.56 * kIn, 0.3), 8.0, 27.0);
   c.s.trajectory.rtol = 1e-300;
   c.s.trajectory.atol = 1e-300;
-  scenario::FitDef f = synthetic_fit(c);
+  scenario::FitSpec f = synthetic_fit(c);
   f.max_evaluations = 40;
   const FitProblem p = make_fit_problem(c.s, f);
   const FitResult r = run_fit(p, fit_options(f));
@@ -274,7 +274,7 @@ TEST(Fit, CvodeFailuresInsideAFitAreCountedAndTheFitFinishes) {
 // finishes, keeps the global stage's best point, and says which stage failed with NLopt's message.
 TEST(Fit, NloptFailureIsAStatusWithNloptsMessage) {
   const Synthetic c = make_case(scenario::Side::Right, -1.5, -90 * kDeg, -90 * kDeg, Vec2(84.56 * kIn, 0.3), 8.0, 27.0);
-  scenario::FitDef f = synthetic_fit(c);
+  scenario::FitSpec f = synthetic_fit(c);
   f.max_evaluations = 200;
   const FitProblem p = make_fit_problem(c.s, f);
   FitOptions o = fit_options(f);
@@ -296,7 +296,7 @@ TEST(Fit, NloptFailureIsAStatusWithNloptsMessage) {
 // then each parameter's profile, ending at n of n; and the answer does not depend on it.
 TEST(Fit, ProgressIsReportedAndChangesNothing) {
   const Synthetic c = make_case(scenario::Side::Right, -1.5, -90 * kDeg, -90 * kDeg, Vec2(84.56 * kIn, 0.3), 8.0, 27.0);
-  scenario::FitDef f = synthetic_fit(c);
+  scenario::FitSpec f = synthetic_fit(c);
   f.max_evaluations = 200;
   f.profile = scenario::FitProfileMode::Fixed;
   const FitProblem p = make_fit_problem(c.s, f);
@@ -321,7 +321,7 @@ TEST(Fit, ProgressIsReportedAndChangesNothing) {
 TEST(Fit, Deterministic) {
   const Synthetic c = make_case(scenario::Side::Right, -1.5, -90 * kDeg, -90 * kDeg, Vec2(84.56 * kIn, 0.3), 8.0, 27.0);
   for (auto global : {scenario::FitGlobalAlgorithm::DirectL, scenario::FitGlobalAlgorithm::Crs2Lm}) {
-    scenario::FitDef f = synthetic_fit(c);
+    scenario::FitSpec f = synthetic_fit(c);
     f.global = global;
     f.max_evaluations = 200;
     const FitProblem p = make_fit_problem(c.s, f);
@@ -337,7 +337,7 @@ TEST(Fit, Deterministic) {
 // evaluation with a best-so-far that never increases.
 TEST(Fit, BudgetAndTrace) {
   const Synthetic c = make_case(scenario::Side::Right, -1.5, -90 * kDeg, -90 * kDeg, Vec2(84.56 * kIn, 0.3), 8.0, 27.0);
-  scenario::FitDef f = synthetic_fit(c);
+  scenario::FitSpec f = synthetic_fit(c);
   f.max_evaluations = 150;
   const FitResult r = run_fit(make_fit_problem(c.s, f), fit_options(f));
   EXPECT_LE(r.evaluations, 150);
@@ -351,7 +351,7 @@ TEST(Fit, BudgetAndTrace) {
 // risen by 1 (checked by evaluating there).
 TEST(Fit, ProfileEdgesAreWhereTheObjectiveRisesByOne) {
   const Synthetic c = make_case(scenario::Side::Right, -1.5, -90 * kDeg, -90 * kDeg, Vec2(84.56 * kIn, 0.3), 8.0, 27.0);
-  scenario::FitDef f;
+  scenario::FitSpec f;
   f.parameters.push_back(fit_parameter(FitParameterKind::Speed, "buick", 20 * kMph, 10 * kMph, 50 * kMph));
   f.targets.push_back(full_rest("chevy"));
   f.max_evaluations = 200;
@@ -382,7 +382,7 @@ TEST(Fit, ProfileEdgesAreWhereTheObjectiveRisesByOne) {
 // (a quarter of the threshold half-way to each edge: measured 0.25, 0.25).
 TEST(Fit, DeterminedFlagsFollowTheProfiles) {
   const Synthetic c = make_case(scenario::Side::Right, -1.5, -90 * kDeg, -90 * kDeg, Vec2(84.56 * kIn, 0.3), 8.0, 27.0);
-  scenario::FitDef f;
+  scenario::FitSpec f;
   f.parameters.push_back(fit_parameter(FitParameterKind::Speed, "buick", 20 * kMph, 10 * kMph, 50 * kMph));
   f.parameters.push_back(fit_parameter(FitParameterKind::Brake, "buick", 0.5, 0.0, 1.0, 2));
   f.targets.push_back(full_rest("chevy"));
@@ -413,7 +413,7 @@ TEST(Fit, DeterminedFlagsFollowTheProfiles) {
 // no speed in [10, 50] mph reaches, leaves a residual far beyond three tolerances.
 TEST(Fit, QualityFlagsAFitThatMissesItsEvidence) {
   Synthetic c = make_case(scenario::Side::Right, -1.5, -90 * kDeg, -90 * kDeg, Vec2(84.56 * kIn, 0.3), 8.0, 27.0);
-  scenario::FitDef f;
+  scenario::FitSpec f;
   f.parameters.push_back(fit_parameter(FitParameterKind::Speed, "buick", 20 * kMph, 10 * kMph, 50 * kMph));
   f.targets.push_back(full_rest("chevy"));
   f.max_evaluations = 100;
@@ -433,8 +433,8 @@ TEST(Fit, QualityFlagsAFitThatMissesItsEvidence) {
 // [fit.variants.NAME] adds its targets to [fit]; an unknown name is an InputError at [fit].
 TEST(Fit, VariantsAddTheirTargets) {
   const auto s = test::iptm_scenario();
-  const scenario::FitDef base = fit_configuration(s, "");
-  const scenario::FitDef lab = fit_configuration(s, "laboratory");
+  const scenario::FitSpec base = fit_configuration(s, "");
+  const scenario::FitSpec lab = fit_configuration(s, "laboratory");
   EXPECT_EQ(base.variant, "");
   EXPECT_EQ(lab.variant, "laboratory");
   EXPECT_EQ(lab.parameters.size(), base.parameters.size());
@@ -471,7 +471,7 @@ struct IptmFit {
 
 IptmFit iptm_fit(const std::string& variant) {
   const auto s = test::iptm_scenario();
-  scenario::FitDef f = fit_configuration(s, variant);
+  scenario::FitSpec f = fit_configuration(s, variant);
   // The evaluation budget decides where the fit stops, not the clock: the time budget is a safety
   // stop, and a slow (sanitizer) build must reach the same answer.
   f.time_budget_s = 600.0;

@@ -67,15 +67,15 @@ TEST(HtmlReport, FixedObjectImpactWithAFit) {
   r.position_W_m = k->c.event.vehicles[0].trajectory.rest_position_W_m;
   r.source = "synthetic";
   k->s.evidence.rests.push_back(r);
-  scenario::FitDef def;
-  scenario::FitParameterDef speed;
+  scenario::FitSpec def;
+  scenario::FitParameterSpec speed;
   speed.kind = scenario::FitParameterKind::Speed;
   speed.vehicle = "car";
   speed.initial = 15.0;
   speed.lower = 5.0;
   speed.upper = 30.0;
   def.parameters.push_back(speed);
-  scenario::FitTargetDef rest;
+  scenario::FitTargetSpec rest;
   rest.kind = scenario::FitTargetKind::Rest;
   rest.vehicle = "car";
   rest.tolerance_position_m = 0.3;
@@ -96,7 +96,7 @@ TEST(HtmlReport, FixedObjectImpactWithAFit) {
 TEST(HtmlReport, FitAndPositionMapSections) {
   auto k = run_case(scenario::load_scenario_file(kScenario));
   ASSERT_TRUE(k->s.fit.has_value());
-  scenario::FitDef def = *k->s.fit;
+  scenario::FitSpec def = *k->s.fit;
   def.profile = scenario::FitProfileMode::Fixed;
   def.max_evaluations = 300;
   optimizer::FitProblem problem = optimizer::make_fit_problem(k->s, def);
@@ -171,7 +171,7 @@ TEST(HtmlReport, InconsistentFitIsShownAsSuch) {
   scenario::Scenario s = scenario::load_scenario_file(kScenario);
   s.evidence.rests[0].cg_displacement_m = 600 * 0.3048;
   auto k = run_case(s);
-  scenario::FitDef def = *k->s.fit;
+  scenario::FitSpec def = *k->s.fit;
   def.profile = scenario::FitProfileMode::None;
   def.max_evaluations = 60;
   optimizer::FitProblem problem = optimizer::make_fit_problem(k->s, def);
@@ -195,7 +195,7 @@ TEST(HtmlReport, FailedFitIsShownAsFailed) {
   scenario::Scenario broken = k->s;
   broken.trajectory.rtol = 1e-300;
   broken.trajectory.atol = 1e-300;
-  scenario::FitDef def = *broken.fit;
+  scenario::FitSpec def = *broken.fit;
   def.profile = scenario::FitProfileMode::None;
   def.max_evaluations = 20;
   optimizer::FitProblem problem = optimizer::make_fit_problem(broken, def);

@@ -25,7 +25,7 @@ tolerance_rotation = "5 deg"
 TEST(Cuts, RangesAndTolerancesInSi) {
   const Scenario s = parse_scenario(kBase + kCuts, "test.toml");
   ASSERT_TRUE(s.uncertainty && s.uncertainty->cuts);
-  const CutsScenarioDef& c = *s.uncertainty->cuts;
+  const CutsSpec& c = *s.uncertainty->cuts;
   EXPECT_EQ(c.samples, 500u);
   expect_rel(c.dv1_mps[0], 2 * kMph_mps, "dv1 lo");
   expect_rel(c.dv1_mps[1], 12 * kMph_mps, "dv1 hi");

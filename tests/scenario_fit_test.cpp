@@ -71,7 +71,7 @@ tolerance = "10 deg/s"
 TEST(Fit, ParametersTargetsSettingsAndVariantsInSi) {
   const Scenario s = parse_scenario(kBase + kFit, "test.toml");
   ASSERT_TRUE(s.fit);
-  const FitDef& f = *s.fit;
+  const FitSpec& f = *s.fit;
   EXPECT_EQ(f.global, FitGlobalAlgorithm::Mlsl);
   EXPECT_EQ(f.local, FitLocalAlgorithm::Sbplx);
   EXPECT_EQ(f.profile, FitProfileMode::Fixed);

@@ -94,7 +94,7 @@ std::string with_motions(const std::string& base) {
 
 TEST(InlineScenario, ImpulseModelKeys) {
   const Scenario s = parse_scenario(with_motions(kBase), "test.toml");
-  const ImpactDef& im = *s.impact;
+  const ImpactSpec& im = *s.impact;
   EXPECT_EQ(im.model, ImpactModel::FullImpact);
   EXPECT_EQ(im.friction_cap, 0.6);
   expect_rel(*im.normal_in_1_rad, -90 * kDeg_rad, "normal");

@@ -35,7 +35,7 @@ TEST(BundledScenario, HeaderAndVehicles) {
   EXPECT_FALSE(s.description.empty());
   ASSERT_EQ(s.vehicles.size(), 2u);
 
-  const VehicleDef* chevy = find_vehicle(s, "chevy");
+  const VehicleSpec* chevy = find_vehicle(s, "chevy");
   ASSERT_NE(chevy, nullptr);
   EXPECT_EQ(chevy->name, "1998 Chevrolet Malibu LS");
   expect_rel(chevy->mass_kg, 2832 * kLbf_N / kG, "Chevy mass from 2832 lbf");
@@ -52,7 +52,7 @@ TEST(BundledScenario, HeaderAndVehicles) {
   expect_rel(*chevy->cg_height_m, 21 * kIn_m, "Chevy CG height");
   expect_rel(*chevy->yaw_inertia_kgm2, 1836.7 * kSlugFt2_kgm2, "Chevy yaw inertia, Table 3");
 
-  const VehicleDef* buick = find_vehicle(s, "buick");
+  const VehicleSpec* buick = find_vehicle(s, "buick");
   ASSERT_NE(buick, nullptr);
   EXPECT_EQ(buick->name, "2002 Buick LeSabre Custom");
   expect_rel(buick->mass_kg, 3755 * kLbf_N / kG, "Buick mass");
@@ -67,7 +67,7 @@ TEST(BundledScenario, HeaderAndVehicles) {
 
 TEST(BundledScenario, Edrs) {
   const Scenario s = load_scenario_file(bundled_path());
-  const VehicleDef& chevy = *find_vehicle(s, "chevy");
+  const VehicleSpec& chevy = *find_vehicle(s, "chevy");
   ASSERT_EQ(chevy.edrs.size(), 4u);
   struct Expected {
     const char* id;
@@ -79,7 +79,7 @@ TEST(BundledScenario, Edrs) {
                             {"C", -0.67, 0.00, 0.64, -6.37},
                             {"D", 0.30, 0.73, 0.0, -5.73}};
   for (std::size_t i = 0; i < 4; ++i) {
-    const EdrDef& e = chevy.edrs[i];
+    const EdrSpec& e = chevy.edrs[i];
     SCOPED_TRACE(e.id);
     EXPECT_EQ(e.id, table[i].id);
     EXPECT_EQ(e.axes, EdrAxes::Vehicle);
@@ -103,7 +103,7 @@ TEST(BundledScenario, Edrs) {
 TEST(BundledScenario, ImpactAndEvidence) {
   const Scenario s = load_scenario_file(bundled_path());
   ASSERT_TRUE(s.impact.has_value());
-  const ImpactDef& im = *s.impact;
+  const ImpactSpec& im = *s.impact;
   EXPECT_EQ(im.vehicle_1, "chevy");
   EXPECT_EQ(im.vehicle_2, "buick");
   expect_rel(im.r_1P_m.x(), -8.2 * kFt_m, "centroid_1 x");
@@ -211,7 +211,7 @@ TEST(BundledObjectScenario, LoadsAndEveryValueIsCommented) {
   EXPECT_TRUE(s.impact->vehicle_2.empty());
   EXPECT_TRUE(s.impact->centroid_1_given);
   EXPECT_NEAR(s.impact->r_1P_m.y(), -0.375 * 71.2 * 0.0254, 1e-12);  // the middle of the outer 25 %
-  const FixedObjectDef& o = *s.impact->object;
+  const FixedObjectSpec& o = *s.impact->object;
   EXPECT_EQ(o.kind, FixedObjectKind::Polygon);
   ASSERT_EQ(o.polygon_W_m.size(), 4u);
   EXPECT_NEAR(o.polygon_W_m[0].y(), -17.8 * 0.0254, 1e-12);  // the barrier's edge: 25 % of the width in
@@ -274,8 +274,8 @@ void expect_identical(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.seed, b.seed);
   ASSERT_EQ(a.vehicles.size(), b.vehicles.size());
   for (std::size_t i = 0; i < a.vehicles.size(); ++i) {
-    const VehicleDef& u = a.vehicles[i];
-    const VehicleDef& v = b.vehicles[i];
+    const VehicleSpec& u = a.vehicles[i];
+    const VehicleSpec& v = b.vehicles[i];
     EXPECT_EQ(u.id, v.id);
     EXPECT_EQ(u.mass_kg, v.mass_kg);
     EXPECT_EQ(u.cg_to_front_axle_m, v.cg_to_front_axle_m);
@@ -354,8 +354,8 @@ TEST(Mirrored, TwiceIsTheIdentity) {
 TEST(Mirrored, FlipsYAnglesAndSides) {
   const Scenario s = load_scenario_file(bundled_path());
   const Scenario m = mirrored(s);
-  const EdrDef& a = s.vehicles[0].edrs[0];
-  const EdrDef& ma = m.vehicles[0].edrs[0];
+  const EdrSpec& a = s.vehicles[0].edrs[0];
+  const EdrSpec& ma = m.vehicles[0].edrs[0];
   EXPECT_EQ(ma.r_BA_m, Vec2(a.r_BA_m.x(), -a.r_BA_m.y()));
   EXPECT_EQ(ma.dv_A_B_mps, Vec2(a.dv_A_B_mps.x(), -a.dv_A_B_mps.y()));
   EXPECT_EQ(m.impact->r_1P_m, Vec2(s.impact->r_1P_m.x(), -s.impact->r_1P_m.y()));
@@ -379,7 +379,7 @@ TEST(Mirrored, ModuleAxesReadingStaysConsistent) {
   const Scenario s = parse_scenario(
       with(kBase, "axes = \"vehicle\"\n", "axes = \"module\"\nmounting_yaw = \"-30 deg\"\n"), "test.toml");
   const Scenario m = mirrored(s);
-  const EdrDef& e = m.vehicles[0].edrs[0];
+  const EdrSpec& e = m.vehicles[0].edrs[0];
   const double c = std::cos(e.mounting_yaw_rad), sn = std::sin(e.mounting_yaw_rad);
   EXPECT_NEAR(c * e.dv_reading_mps.x() - sn * e.dv_reading_mps.y(), e.dv_A_B_mps.x(), 1e-12);
   EXPECT_NEAR(sn * e.dv_reading_mps.x() + c * e.dv_reading_mps.y(), e.dv_A_B_mps.y(), 1e-12);

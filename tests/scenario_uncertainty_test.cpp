@@ -89,7 +89,7 @@ std::string input(const std::string& body) { return "[uncertainty]\n[[uncertaint
 TEST(UncertaintyInputs, IptmTable3) {
   const Scenario s = load_scenario_file(kIptm);
   ASSERT_TRUE(s.uncertainty);
-  const UncertaintyDef& u = *s.uncertainty;
+  const UncertaintySpec& u = *s.uncertainty;
   ASSERT_TRUE(u.trials);
   EXPECT_EQ(*u.trials, 100000u);
   ASSERT_EQ(u.inputs.size(), 10u);
@@ -166,7 +166,7 @@ upper_percent = 20
 components = "longitudinal"
 )"),
                                     "t.toml");
-  const UncertaintyDef& u = *s.uncertainty;
+  const UncertaintySpec& u = *s.uncertainty;
   EXPECT_EQ(*u.trials, 5000u);
   ASSERT_EQ(u.inputs.size(), 5u);
   EXPECT_EQ(u.inputs[0].distribution, DistributionKind::Normal);
@@ -370,7 +370,7 @@ TEST(UncertaintyInputs, CorridorFile) {
                f);
     std::fclose(f);
   }
-  const CorridorDef c = load_corridor_file(path);
+  const CorridorSpec c = load_corridor_file(path);
   EXPECT_EQ(c.model, CorridorModel::Custom);
   EXPECT_NEAR(c.threshold_mps, 5 * kKph, 1e-15);
   EXPECT_NEAR(c.lower_fraction, 0.08, 1e-15);

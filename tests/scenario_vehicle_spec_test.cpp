@@ -32,7 +32,7 @@ std::string error_of(const std::string& text, const std::string& file = "s.toml"
 // table's, to the last digit.
 TEST(VehicleSpec, EntryFillsTheVehicle) {
   const Scenario s = parse_scenario(with_vehicle("spec = \"V162\"\n"), "s.toml");
-  const VehicleDef& v = s.vehicles.at(0);
+  const VehicleSpec& v = s.vehicles.at(0);
   EXPECT_EQ(v.name, "1988 Ford Taurus");
   EXPECT_DOUBLE_EQ(v.mass_kg, 1419.8);  // the table's mass_kg (weight_n 13923 N / g = 1419.75)
   EXPECT_DOUBLE_EQ(v.length_m, 4.8);
@@ -65,7 +65,7 @@ TEST(VehicleSpec, FileKeysOverrideTheEntry) {
   const Scenario s = parse_scenario(with_vehicle("spec = \"V162\"\nname = \"our Taurus\"\nweight = \"3200 lbf\"\n"
                                                  "yaw_inertia = \"estimate\"\n"),
                                     "s.toml");
-  const VehicleDef& v = s.vehicles[0];
+  const VehicleSpec& v = s.vehicles[0];
   EXPECT_EQ(v.name, "our Taurus");
   EXPECT_DOUBLE_EQ(v.mass_kg, 3200 * kLbf / kG);
   EXPECT_FALSE(v.yaw_inertia_kgm2);  // "estimate"

@@ -62,7 +62,7 @@ TEST(InlineScenario, ModuleAxesRotateIntoVehicleAxes) {
       with(kBase, "axes = \"vehicle\"\ndv = [\"5.09 mph\", \"-24.19 mph\"]",
            "axes = \"module\"\nmounting_yaw = \"-90 deg\"\ndv = [\"24.19 mph\", \"5.09 mph\"]");
   const Scenario s = parse_scenario(text, "test.toml");
-  const EdrDef& e = s.vehicles[0].edrs[0];
+  const EdrSpec& e = s.vehicles[0].edrs[0];
   EXPECT_EQ(e.axes, EdrAxes::Module);
   expect_rel(e.mounting_yaw_rad, -90 * kDeg_rad, "mounting yaw");
   expect_rel(e.dv_reading_mps.x(), 24.19 * kMph_mps, "reading x, as recorded");

@@ -14,7 +14,7 @@ namespace sim_approximation_error_test {
 // eq. (55)'s error grows with the rotation during the pulse and vanishes with it; the continuous
 // correction stays exact.
 TEST(ApproximationError, InstantaneousErrorGrowsWithTheRotation) {
-  const scenario::EdrDef& e = test::iptm_impact().edr("A");
+  const scenario::EdrSpec& e = test::iptm_impact().edr("A");
   FiniteImpactDef def = finite_impact_defaults();
   def.sample_period_s = def.duration_s / 2000;
   const ApproximationErrorSweep s =

@@ -168,7 +168,7 @@ struct TBone {
 };
 
 TBone tbone() {
-  scenario::VehicleDef chevy, buick;
+  scenario::VehicleSpec chevy, buick;
   chevy.id = "chevy";
   chevy.length_m = 190 * kIn;
   chevy.width_m = 68.0 * kIn;

@@ -20,8 +20,8 @@ namespace sim_event_test {
 using crashfit::test::kFt, crashfit::test::kDeg;
 scenario::Scenario iptm() { return test::iptm_scenario(); }
 
-void set_all(scenario::VehicleDef& v, scenario::WheelMode mode) {
-  for (auto& w : *v.wheels) w = scenario::WheelDef{mode, 0.0, 0.0, 0.0, {}};
+void set_all(scenario::VehicleSpec& v, scenario::WheelMode mode) {
+  for (auto& w : *v.wheels) w = scenario::WheelSpec{mode, 0.0, 0.0, 0.0, {}};
 }
 
 // With all four of the Chevy's wheels locked, two independent fixed-step implementations stop it
@@ -138,7 +138,7 @@ TEST(Event, SecondaryContactWithAnObstacle) {
   auto s = iptm();
   const EventResult free_run = simulate_event(s);
   const Vec2 rest = free_run.vehicles[0].trajectory.rest_position_W_m;
-  scenario::ObstacleDef pole;
+  scenario::ObstacleSpec pole;
   pole.name = "pole";
   pole.polygon_W_m = {rest + Vec2(-0.15, -0.15), rest + Vec2(0.15, -0.15), rest + Vec2(0.15, 0.15), rest + Vec2(-0.15, 0.15)};
   s.road->obstacles.push_back(pole);
@@ -161,7 +161,7 @@ TEST(Event, SecondaryContactWithAWallIsResolved) {
   const PathSample at = path[50];
   const Vec2 dir = at.v_W_mps.normalized(), across(-dir.y(), dir.x());
   const Vec2 c = at.r_W_m + dir * 3.0;
-  scenario::ObstacleDef wall;
+  scenario::ObstacleSpec wall;
   wall.name = "wall";
   wall.polygon_W_m = {c - 5.0 * across, c + 5.0 * across, c + 5.0 * across + 0.3 * dir, c - 5.0 * across + 0.3 * dir};
   s.road->obstacles.push_back(wall);

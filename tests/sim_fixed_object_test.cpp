@@ -19,8 +19,8 @@ using crashfit::test::kPi;
 // rear-right, rear-left: x forward, y right).
 vehicle::Outline box() { return {{Vec2(2, -1), Vec2(2, 1), Vec2(-2, 1), Vec2(-2, -1)}}; }
 
-scenario::FixedObjectDef wall(const Vec2& a, const Vec2& b) {
-  scenario::FixedObjectDef o;
+scenario::FixedObjectSpec wall(const Vec2& a, const Vec2& b) {
+  scenario::FixedObjectSpec o;
   o.name = "wall";
   o.kind = scenario::FixedObjectKind::Wall;
   o.a_W_m = a;
@@ -76,7 +76,7 @@ TEST(FixedObject, Wall) {
 // off the front-right corner at (2.1, 1.1), its nearest point is the corner, at 0.1·√2 from the
 // centre, and the normal points from the centre to the corner.
 TEST(FixedObject, Pole) {
-  scenario::FixedObjectDef p;
+  scenario::FixedObjectSpec p;
   p.name = "pole";
   p.kind = scenario::FixedObjectKind::Pole;
   p.diameter_m = 0.4;
@@ -103,7 +103,7 @@ TEST(FixedObject, Pole) {
 // A polygon object (the sim/contact.h geometry): a block in front of the box overlapping it by
 // 0.1 m over y ∈ [0, 1]: the overlap [1.9, 2] × [0, 1], centroid (1.95, 0.5), normal −X.
 TEST(FixedObject, Polygon) {
-  scenario::FixedObjectDef p;
+  scenario::FixedObjectSpec p;
   p.name = "pier";
   p.kind = scenario::FixedObjectKind::Polygon;
   p.polygon_W_m = {Vec2(1.9, 0), Vec2(3, 0), Vec2(3, 2), Vec2(1.9, 2)};
@@ -129,7 +129,7 @@ TEST(FixedObject, DrawnWall) {
 // mid-points at R from the centre) and its corners at R/cos 22.5°; a wall's rectangle starts at its
 // face. Both fit Box2D (at most 8 vertices) in the vehicle winding.
 TEST(FixedObject, ContactPolygons) {
-  scenario::FixedObjectDef p;
+  scenario::FixedObjectSpec p;
   p.kind = scenario::FixedObjectKind::Pole;
   p.diameter_m = 0.4;
   p.center_W_m = Vec2(3, 1);

@@ -458,14 +458,14 @@ TEST(ObjectImpact, EnergyNeverIncreases) {
   double worst_gain = 0, worst_book = 0;
   int ok = 0, total = 0;
   for (int i = 0; i < 3000; ++i) {
-    scenario::ImpactDef& imp = *s.impact;
+    scenario::ImpactSpec& imp = *s.impact;
     const int model = i % 3;
     imp.model = model == 0 ? ImpactModel::FullImpact : model == 1 ? ImpactModel::GivenRatio : ImpactModel::Isotropic;
     imp.impulse_ratio = U(-0.8, 0.8);
     imp.friction_cap = U(0.0, 1.5);
     imp.restitution = U(0.0, 1.0);
     imp.centroid_1_given = false;
-    scenario::MotionDef& mo = *imp.motion_1;
+    scenario::MotionSpec& mo = *imp.motion_1;
     mo.heading_rad = U(-kDeg * 180, kDeg * 180);
     mo.yaw_rate_radps = U(-2, 2);
     // The object on a random side: a direction d from the CG, the outline's extreme point along d
@@ -477,7 +477,7 @@ TEST(ObjectImpact, EnergyNeverIncreases) {
     double reach = -1e9;
     for (const Vec2& p : vehicle::place(o, *mo.position_W_m, mo.heading_rad)) reach = std::max(reach, d.dot(p));
     const double pen = U(0.01, 0.4);
-    scenario::FixedObjectDef& obj = *imp.object;
+    scenario::FixedObjectSpec& obj = *imp.object;
     if (i % 2 == 0) {
       obj.kind = scenario::FixedObjectKind::Wall;
       const Vec2 c = (reach - pen) * d, along(-d.y(), d.x());

@@ -79,7 +79,7 @@ TEST(Impulse, RoundTripThroughEdrCorrection) {
 
 TEST(Impulse, IptmTest3) {
   const ImpactInput in = iptm_input();
-  ImpactDef def = impact_defaults();
+  ImpactSpec def = impact_defaults();
   def.restitution = 0.15;
 
   for (const ImpactModel model : {ImpactModel::FullImpact, ImpactModel::Isotropic}) {
@@ -119,7 +119,7 @@ TEST(Impulse, IptmTest3) {
 // speed along the PDOF (27 mph·|Δv̂1·ŷ|).
 TEST(Impulse, IptmRoundTripAtEdrA) {
   const ImpactInput in = iptm_input();
-  ImpactDef def = impact_defaults();
+  ImpactSpec def = impact_defaults();
   def.model = ImpactModel::Isotropic;
   def.restitution = 0.15;
   const ImpactResult r = solve_impact(in, def);

@@ -60,7 +60,7 @@ double draw_with_ends(double lo, double hi) {
 
 struct Case {
   ImpactInput in;
-  ImpactDef def;
+  ImpactSpec def;
   bool obstacle = false;
 };
 

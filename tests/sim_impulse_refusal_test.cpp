@@ -49,7 +49,7 @@ TEST(Impulse, RefusesTensileImpulse) {
     K += A / I_;
   }
   const Vec2 n = in.contact.n_W, t(-n.y(), n.x());
-  ImpactDef def = full_def();
+  ImpactSpec def = full_def();
   def.model = ImpactModel::GivenRatio;
   def.impulse_ratio = -3 * n.dot(K * n) / t.dot(K * n);
   ImpactResult r = solve_impact(in, def);
@@ -95,8 +95,8 @@ TEST(Impulse, RefusesSingularK) {
 }
 
 TEST(Impulse, RefusesNonFiniteAndInvalidInput) {
-  const ImpactDef def = full_def();
-  const auto status = [&](const ImpactInput& in, const ImpactDef& d) {
+  const ImpactSpec def = full_def();
+  const auto status = [&](const ImpactInput& in, const ImpactSpec& d) {
     const ImpactResult r = solve_impact(in, d);
     EXPECT_TRUE(all_finite(r));
     return r.status;
@@ -110,7 +110,7 @@ TEST(Impulse, RefusesNonFiniteAndInvalidInput) {
   in = iptm_input();
   in.body_1.mass_kg = std::nan("");
   EXPECT_EQ(status(in, def), ImpactStatus::NonFiniteInput);
-  ImpactDef ratio = def;
+  ImpactSpec ratio = def;
   ratio.model = ImpactModel::GivenRatio;  // impulse_ratio unset
   EXPECT_EQ(status(iptm_input(), ratio), ImpactStatus::NonFiniteInput);
 
@@ -130,11 +130,11 @@ TEST(Impulse, RefusesNonFiniteAndInvalidInput) {
   in.body_1.type = BodyType::FixedObstacle;
   EXPECT_EQ(status(in, def), ImpactStatus::InvalidInput);
   for (const double e : {-0.01, 1.01}) {
-    ImpactDef d = def;
+    ImpactSpec d = def;
     d.restitution = e;
     EXPECT_EQ(status(iptm_input(), d), ImpactStatus::InvalidInput);
   }
-  ImpactDef d = def;
+  ImpactSpec d = def;
   d.friction_cap = -0.1;
   EXPECT_EQ(status(iptm_input(), d), ImpactStatus::InvalidInput);
   d = def;
@@ -149,7 +149,7 @@ TEST(Impulse, RefusesNonFiniteAndInvalidInput) {
 TEST(Impulse, RefusesEnergyGain) {
   ImpactInput in = iptm_input();
   in.state_1.v_W_mps = Vec2(10, 0);  // the Chevy moving forward: the Buick slides along it at P
-  ImpactDef def = full_def();
+  ImpactSpec def = full_def();
   def.model = ImpactModel::GivenRatio;
   def.impulse_ratio = 0.9;  // P_t along +t = +X, the direction body 1 already slides
   const ImpactResult r = solve_impact(in, def);
@@ -170,7 +170,7 @@ TEST(Impulse, NoInfFromHugeInputs) {
 
 TEST(Impulse, OneSolveAllocatesNothing) {
   const ImpactInput in = iptm_input();
-  ImpactDef def = full_def();
+  ImpactSpec def = full_def();
   for (const ImpactModel model : kModels) {
     def.model = model;
     def.impulse_ratio = 0.1;

@@ -62,11 +62,11 @@ void compare_twins(std::mt19937_64& rng, Transform transform, Compare compare) {
   }
 }
 
-// Every default of ImpactDef is its in-class value and what impact_defaults() returns; the
+// Every default of ImpactSpec is its in-class value and what impact_defaults() returns; the
 // evidence of the case (restitution, impulse ratio) is unset.
 TEST(ImpactDefaults, InClassValuesAreTheDocumentedDefaults) {
   using test::expect_default;
-  const ImpactDef in_class{}, fn = impact_defaults();
+  const ImpactSpec in_class{}, fn = impact_defaults();
   expect_default(in_class.model, fn.model, ImpactModel::FullImpact, "model");
   expect_default(in_class.restitution, fn.restitution, kUnset, "restitution");
   expect_default(in_class.impulse_ratio, fn.impulse_ratio, kUnset, "impulse_ratio");
@@ -271,7 +271,7 @@ TEST(Impulse, CentralImpactIsNewtonsOneDimensionalResult) {
     in.state_1 = {Vec2(0, 0), 0.0, Vec2(20, 0), 0.0};
     in.state_2 = {Vec2(4.5, 0), kPi, Vec2(-10, 0), 0.0};
     in.contact = {Vec2(2.2, 0), Vec2(-1, 0)};
-    ImpactDef def = impact_defaults();
+    ImpactSpec def = impact_defaults();
     def.model = model;
     def.restitution = 0.2;
     def.impulse_ratio = 0.0;

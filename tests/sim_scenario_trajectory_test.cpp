@@ -15,7 +15,7 @@ using tire::WheelMode;
 // A model from a scenario vehicle: the layout from its data, the InputError from the wheels
 // module when the tracks are missing.
 TEST(ScenarioTrajectory, ModelFromAScenarioVehicle) {
-  scenario::VehicleDef v;
+  scenario::VehicleSpec v;
   v.id = "chevy";
   v.mass_kg = 2832.0 * kLbf / kG;
   v.wheelbase_m = 107.0 * kIn;

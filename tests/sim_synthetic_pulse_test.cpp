@@ -22,7 +22,7 @@ TEST(SyntheticPulse, RoundTripThroughTheContinuousCorrection) {
   const Vec2 truth = dv_cg_B0(r, 0);
   EXPECT_LT((truth - test::iptm_impact().stage.result.body_1.dv_B_mps).norm(), 1e-9);  // the impulse model's Δv_CG
   for (const char* id : {"A", "B", "C", "D"}) {
-    const scenario::EdrDef& e = test::iptm_impact().edr(id);
+    const scenario::EdrSpec& e = test::iptm_impact().edr(id);
     const edr::Pulse p = synthetic_pulse(r, 0, e.r_BA_m, e.mounting_yaw_rad, true, "synthetic");
     const edr::PulseAnalysis a = edr::analyse_pulse(p, e.r_BA_m, e.mounting_yaw_rad, no_filter);
     ASSERT_TRUE(a.dv_cg_continuous_mps);
@@ -38,7 +38,7 @@ TEST(SyntheticPulse, RoundTripThroughTheContinuousCorrection) {
 // The synthetic pulse goes through the CSV writer and reader without a change.
 TEST(SyntheticPulse, CsvRoundTrip) {
   const FiniteImpactResult r = test::iptm_finite_impact(0.1, 1e-3);
-  const scenario::EdrDef& e = test::iptm_impact().edr("A");
+  const scenario::EdrSpec& e = test::iptm_impact().edr("A");
   const edr::Pulse p = synthetic_pulse(r, 0, e.r_BA_m, e.mounting_yaw_rad, true, "synthetic");
   const edr::Pulse q = edr::parse_pulse_csv(edr::pulse_csv(p), "synthetic.csv");
   ASSERT_EQ(q.t_s.size(), 101u);

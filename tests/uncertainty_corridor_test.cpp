@@ -22,7 +22,7 @@ double paper_high_kph(double m) {
 }
 
 TEST(Corridor, PaperPiecewiseValues) {
-  const scenario::CorridorDef c = scenario::paper_corridor();
+  const scenario::CorridorSpec c = scenario::paper_corridor();
   EXPECT_EQ(c.model, scenario::CorridorModel::Paper);
   struct Row {
     double reading_kph, low_kph, high_kph;
@@ -53,7 +53,7 @@ TEST(Corridor, PaperPiecewiseValues) {
 }
 
 TEST(Corridor, ContinuousAtTheBreakpoints) {
-  const scenario::CorridorDef c = scenario::paper_corridor();
+  const scenario::CorridorSpec c = scenario::paper_corridor();
   for (double b_kph : {1.5, 2.9 / 0.17}) {
     const double b = b_kph * kKph, h = 1e-9;
     const double jump = std::abs(corridor_upper_magnitude(b + h, c) - corridor_upper_magnitude(b - h, c));
@@ -63,7 +63,7 @@ TEST(Corridor, ContinuousAtTheBreakpoints) {
     EXPECT_NEAR(b_kph + 2.9, b_kph == 1.5 ? 4.4 : 1.17 * b_kph, 1e-12);
   }
   // A custom corridor whose pieces do not meet in the paper's order stays continuous.
-  scenario::CorridorDef k;
+  scenario::CorridorSpec k;
   k.model = scenario::CorridorModel::Custom;
   k.threshold_mps = 3.0;
   k.offset_mps = 0.2;
@@ -81,7 +81,7 @@ TEST(Corridor, ContinuousAtTheBreakpoints) {
 // sign(0) leaves the direction open: a zero reading may stand for anything up to the threshold
 // either way ("Δv = 0 may actually imply Δv = Δv_Threshold in the worst case").
 TEST(Corridor, ZeroReadingBothSigns) {
-  const scenario::CorridorDef c = scenario::paper_corridor();
+  const scenario::CorridorSpec c = scenario::paper_corridor();
   const Interval iv = corridor_interval(0.0, c);
   EXPECT_NEAR(iv.lo / kKph, -4.4, 1e-12);
   EXPECT_NEAR(iv.hi / kKph, 4.4, 1e-12);
@@ -95,7 +95,7 @@ TEST(Corridor, ZeroReadingBothSigns) {
 }
 
 TEST(Corridor, NoneKeepsTheReading) {
-  const scenario::CorridorDef none;
+  const scenario::CorridorSpec none;
   const Interval iv = corridor_interval(-2.5, none);
   EXPECT_EQ(iv.lo, -2.5);
   EXPECT_EQ(iv.hi, -2.5);

@@ -310,7 +310,7 @@ TEST(Cuts, BadInputNamesFileLineAndKey) {
   // The likelihood weighting reports a closing speed, which needs impact.at_rest.
   McConfig c;
   c.trials = 10;
-  c.corridors = {scenario::CorridorDef{}};
+  c.corridors = {scenario::CorridorSpec{}};
   try {
     run_weighted(parse(replace(text, "at_rest = \"chevy\"", "")), c);
     ADD_FAILURE() << "no error";

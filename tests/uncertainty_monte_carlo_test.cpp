@@ -34,7 +34,7 @@ scenario::Scenario iptm() {
   return s;
 }
 
-McConfig config(std::uint64_t trials, std::vector<scenario::CorridorDef> corridors, unsigned threads = 1) {
+McConfig config(std::uint64_t trials, std::vector<scenario::CorridorSpec> corridors, unsigned threads = 1) {
   McConfig c;
   c.trials = trials;
   c.threads = threads;
@@ -69,7 +69,7 @@ constexpr PaperRow kPaper[] = {
 TEST(MonteCarlo, ZeroWidthTrialsEqualTheBestEstimate) {
   scenario::Scenario s = iptm();
   for (auto& u : s.uncertainty->inputs) u.lo = u.hi = u.sigma = {0.0, 0.0};
-  const McResult r = run_monte_carlo(s, config(3000, {scenario::CorridorDef{}}, 2));
+  const McResult r = run_monte_carlo(s, config(3000, {scenario::CorridorSpec{}}, 2));
   const double table[4][3] = {
       {1.624, -6.169, 25.818}, {1.833, -5.852, 24.561}, {0.640, -5.066, 21.440}, {1.761, -6.454, 27.019}};
   ASSERT_EQ(r.runs.size(), 4u);
@@ -97,12 +97,12 @@ TEST(MonteCarlo, ZeroWidthTrialsEqualTheBestEstimate) {
 TEST(MonteCarlo, BestEstimateIsTheCorrectStage) {
   scenario::Scenario s = iptm();
   // An EDR on the Buick (impact.vehicle_2) as well: the roles swap and the heading changes sign.
-  scenario::EdrDef buick = s.vehicles[0].edrs[0];
+  scenario::EdrSpec buick = s.vehicles[0].edrs[0];
   buick.id = "Q";
   buick.r_BA_m = edr::Vec2(1.0, -0.2);
   buick.dv_A_B_mps = edr::Vec2(-2.2, -0.4);
   s.vehicles[1].edrs.push_back(buick);
-  const Plan plan = make_plan(s, {scenario::CorridorDef{}}, {}, edr::correction_defaults());
+  const Plan plan = make_plan(s, {scenario::CorridorSpec{}}, {}, edr::correction_defaults());
   const edr::ScenarioCorrection c = edr::correct_scenario(s, std::nullopt, edr::correction_defaults());
   ASSERT_EQ(plan.runs.size(), c.edrs.size());
   for (std::size_t i = 0; i < c.edrs.size(); ++i) {
@@ -119,7 +119,7 @@ TEST(MonteCarlo, BestEstimateIsTheCorrectStage) {
   SelectionCut none;
   none.enabled = true;
   none.dv1_mag_mps = {0.0, 0.0};
-  const Plan cut = make_plan(s, {scenario::CorridorDef{}}, none, edr::correction_defaults());
+  const Plan cut = make_plan(s, {scenario::CorridorSpec{}}, none, edr::correction_defaults());
   EXPECT_EQ(cut.runs[0].best.status, TrialStatus::Ok);
   EXPECT_EQ(run_trial(cut, cut.runs[0], 0).status, TrialStatus::Cut);
 }
@@ -131,7 +131,7 @@ TEST(MonteCarlo, ClosingSpeedFromADepartureDirection) {
   scenario::Scenario s = iptm();
   s.impact->at_rest.reset();
   s.impact->departure_2_rad = -3.0 * std::numbers::pi / 180.0;  // the Buick deflected 3 deg to its left
-  const McResult r = run_monte_carlo(s, config(2000, {scenario::CorridorDef{}}));
+  const McResult r = run_monte_carlo(s, config(2000, {scenario::CorridorSpec{}}));
   const edr::ScenarioCorrection c = edr::correct_scenario(s, std::nullopt, edr::correction_defaults());
   for (std::size_t i = 0; i < c.edrs.size(); ++i) {
     const RunResult& x = run_of(r, c.edrs[i].edr->id);
@@ -145,11 +145,11 @@ TEST(MonteCarlo, ClosingSpeedFromADepartureDirection) {
   }
   // No turn at all: the law of sines has no triangle, in every trial.
   s.impact->departure_2_rad = 0.0;
-  const McResult none = run_monte_carlo(s, config(500, {scenario::CorridorDef{}}));
+  const McResult none = run_monte_carlo(s, config(500, {scenario::CorridorSpec{}}));
   for (const RunResult& x : none.runs) EXPECT_EQ(x.failed[3], x.trials);
   // Without either, the quantity is not defined: not a failure, and not counted as one.
   s.impact->departure_2_rad.reset();
-  const McResult unknown = run_monte_carlo(s, config(500, {scenario::CorridorDef{}}));
+  const McResult unknown = run_monte_carlo(s, config(500, {scenario::CorridorSpec{}}));
   for (const RunResult& x : unknown.runs) {
     EXPECT_FALSE(x.closing_speed_known);
     EXPECT_EQ(x.failed[3], 0u);
@@ -158,7 +158,7 @@ TEST(MonteCarlo, ClosingSpeedFromADepartureDirection) {
 
 TEST(MonteCarlo, BitIdenticalForOneAndTwoThreads) {
   const scenario::Scenario s = iptm();
-  McConfig c1 = config(40000, {scenario::CorridorDef{}, scenario::paper_corridor()}, 1);
+  McConfig c1 = config(40000, {scenario::CorridorSpec{}, scenario::paper_corridor()}, 1);
   McConfig c2 = c1;
   c2.threads = 2;
   c2.def.chunk_trials = 1000;  // a different split of the work as well
@@ -173,7 +173,7 @@ TEST(MonteCarlo, BitIdenticalForOneAndTwoThreads) {
 
 TEST(MonteCarlo, ShardsMergeIntoTheSingleRun) {
   const scenario::Scenario s = iptm();
-  const McConfig whole = config(30001, {scenario::CorridorDef{}, scenario::paper_corridor()}, 2);
+  const McConfig whole = config(30001, {scenario::CorridorSpec{}, scenario::paper_corridor()}, 2);
   const McResult single = run_monte_carlo(s, whole);
   std::vector<McResult> parts;
   for (std::uint64_t k : {2u, 0u, 1u}) {  // any order
@@ -262,7 +262,7 @@ TEST(MonteCarlo, FailedTrialsAreCounted) {
   const double k_sq = imp.body_1.yaw_inertia_kgm2 / imp.body_1.mass_kg;
   const edr::R0Line line = edr::r0_line(imp.body_1.r_P_m, k_sq);
   const edr::Vec2 n = imp.body_1.r_P_m.normalized();
-  scenario::EdrDef& e = s.vehicles[0].edrs[2];  // C, moved next to the line
+  scenario::EdrSpec& e = s.vehicles[0].edrs[2];  // C, moved next to the line
   e.r_BA_m = line.point_m + 3 * kIn * n;
   s.uncertainty->inputs.erase(s.uncertainty->inputs.begin() + 5);  // C's own ±4 in / ±2 in
   scenario::UncertainInput wide;
@@ -274,7 +274,7 @@ TEST(MonteCarlo, FailedTrialsAreCounted) {
   wide.lo = {-12 * kIn, -1 * kIn};
   wide.hi = {12 * kIn, 1 * kIn};
   s.uncertainty->inputs = {wide};  // only this input, so that the expected fraction is a closed form
-  const McResult r = run_monte_carlo(s, config(100000, {scenario::CorridorDef{}}, 2));
+  const McResult r = run_monte_carlo(s, config(100000, {scenario::CorridorSpec{}}, 2));
   const RunResult& x = run_of(r, "C");
   // |R| = 1 + r_P·(r_A0 + δ)/k² with δ uniform on the box: the singular fraction by quadrature.
   const double det0 = 1.0 + imp.body_1.r_P_m.dot(e.r_BA_m) / k_sq;
@@ -299,7 +299,7 @@ TEST(MonteCarlo, FailedTrialsAreCounted) {
 
 TEST(MonteCarlo, ATrialDoesNotAllocate) {
   const scenario::Scenario s = iptm();
-  const Plan plan = make_plan(s, {scenario::CorridorDef{}, scenario::paper_corridor()}, {}, edr::correction_defaults());
+  const Plan plan = make_plan(s, {scenario::CorridorSpec{}, scenario::paper_corridor()}, {}, edr::correction_defaults());
   double sink = 0;
   const long before = test::allocations();
   for (std::uint64_t t = 0; t < 2000; ++t) {
@@ -310,7 +310,7 @@ TEST(MonteCarlo, ATrialDoesNotAllocate) {
   scenario::Scenario d = s;
   d.impact->at_rest.reset();
   d.impact->departure_2_rad = -0.05;
-  const Plan dp = make_plan(d, {scenario::CorridorDef{}}, {}, edr::correction_defaults());
+  const Plan dp = make_plan(d, {scenario::CorridorSpec{}}, {}, edr::correction_defaults());
   const long before_departure = test::allocations();
   for (std::uint64_t t = 0; t < 2000; ++t) {
     for (const RunPlan& run : dp.runs) sink += run_trial(dp, run, t).values[kDvX];
@@ -331,7 +331,7 @@ McResult paper_run(scenario::EdrAxes axes) {
   for (auto& u : s.uncertainty->inputs) {
     if (u.kind == scenario::UncertainTarget::EdrPosition) u.axes = axes;
   }
-  return run_monte_carlo(s, config(100000, {scenario::CorridorDef{}}, 2));
+  return run_monte_carlo(s, config(100000, {scenario::CorridorSpec{}}, 2));
 }
 
 constexpr double kPaperTolerance = 0.10;
@@ -415,7 +415,7 @@ TEST(MonteCarlo, DISABLED_PaperOtherExtentsAlongTheModuleAxes) {
 // module's x axis only it leaves the other component of the reading as recorded.
 TEST(MonteCarlo, CorridorWidensTheRanges) {
   const scenario::Scenario s = iptm();
-  const McResult r = run_monte_carlo(s, config(20000, {scenario::CorridorDef{}, scenario::paper_corridor()}, 2));
+  const McResult r = run_monte_carlo(s, config(20000, {scenario::CorridorSpec{}, scenario::paper_corridor()}, 2));
   for (const char* id : {"A", "B", "C", "D"}) {
     for (int q : {kDvX, kDvY, kClosingSpeed}) {
       const QuantityStats& a = run_of(r, id, 0).stats[static_cast<std::size_t>(q)];
@@ -423,7 +423,7 @@ TEST(MonteCarlo, CorridorWidensTheRanges) {
       EXPECT_GT(b.max - b.min, 1.5 * (a.max - a.min)) << id << " " << quantity_key(q);
     }
   }
-  scenario::CorridorDef longitudinal = scenario::paper_corridor();
+  scenario::CorridorSpec longitudinal = scenario::paper_corridor();
   longitudinal.components = scenario::CorridorComponents::Longitudinal;
   const Plan plan = make_plan(s, {longitudinal}, {}, edr::correction_defaults());
   // EDR A, mounted along -y: module x = -(vehicle y) = 24.19 mph (38.9 kph, the +17 % branch),
@@ -448,10 +448,10 @@ TEST(MonteCarlo, CorridorWidensTheRanges) {
 // The extension point for simulation-derived cuts (issue 6, section 4), with a synthetic cut.
 TEST(MonteCarlo, SelectionCut) {
   const scenario::Scenario s = iptm();
-  const McResult open = run_monte_carlo(s, config(20000, {scenario::CorridorDef{}}, 2));
+  const McResult open = run_monte_carlo(s, config(20000, {scenario::CorridorSpec{}}, 2));
   const QuantityStats& mag = run_of(open, "A").stats[kDvMag];
   const double median = *percentile(mag, 500);
-  McConfig c = config(20000, {scenario::CorridorDef{}}, 2);
+  McConfig c = config(20000, {scenario::CorridorSpec{}}, 2);
   c.cut.enabled = true;
   c.cut.dv1_mag_mps = {0.0, median};
   const McResult cut = run_monte_carlo(s, c);
@@ -478,7 +478,7 @@ TEST(MonteCarlo, SelectionCut) {
 // result is the run of M trials.
 TEST(MonteCarlo, TimeBudget) {
   const scenario::Scenario s = iptm();
-  McConfig c = config(1000000, {scenario::CorridorDef{}}, 1);
+  McConfig c = config(1000000, {scenario::CorridorSpec{}}, 1);
   c.time_budget_s = 1e-9;
   std::uint64_t reports = 0;
   c.progress = [&](std::uint64_t done, std::uint64_t total) {
@@ -491,7 +491,7 @@ TEST(MonteCarlo, TimeBudget) {
   const std::uint64_t m = r.end - r.begin;
   EXPECT_EQ(m, 4u * 8192u);  // one wave: 4 chunks of 8192 per thread
   EXPECT_EQ(reports, 1u);
-  McResult again = run_monte_carlo(s, config(m, {scenario::CorridorDef{}}, 2));
+  McResult again = run_monte_carlo(s, config(m, {scenario::CorridorSpec{}}, 2));
   EXPECT_EQ(again.runs, r.runs);
 }
 
@@ -499,7 +499,7 @@ TEST(MonteCarlo, RefusesUnphysicalDistributions) {
   scenario::Scenario s = iptm();
   s.uncertainty->inputs[9].hi[0] = 0.9;  // ε up to 1.05
   try {
-    (void)make_plan(s, {scenario::CorridorDef{}}, {}, edr::correction_defaults());
+    (void)make_plan(s, {scenario::CorridorSpec{}}, {}, edr::correction_defaults());
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
     EXPECT_NE(e.message().find("[0, 1]"), std::string::npos) << e.what();
@@ -507,8 +507,8 @@ TEST(MonteCarlo, RefusesUnphysicalDistributions) {
   }
   scenario::Scenario m = iptm();
   m.uncertainty->inputs[1].lo[0] = -1.0;  // the Chevy's inertia down to 0
-  EXPECT_THROW((void)make_plan(m, {scenario::CorridorDef{}}, {}, edr::correction_defaults()), InputError);
-  McConfig c = config(100, {scenario::CorridorDef{}});
+  EXPECT_THROW((void)make_plan(m, {scenario::CorridorSpec{}}, {}, edr::correction_defaults()), InputError);
+  McConfig c = config(100, {scenario::CorridorSpec{}});
   c.shard = Shard{3, 3};
   EXPECT_THROW((void)run_monte_carlo(iptm(), c), InputError);
 }
@@ -538,7 +538,7 @@ TEST(MonteCarlo, EstimatedInertiaCarriesTheMeasuredSpread) {
   EXPECT_NE(d.basis.find("NHTSA"), std::string::npos);
 
   // In the plan, σ = 7.86 % of the estimate 0.1478·m·OL·WB = 1836.7 slug·ft² = 2490.2 kg·m².
-  const Plan plan = make_plan(s, {scenario::CorridorDef{}}, {}, edr::correction_defaults());
+  const Plan plan = make_plan(s, {scenario::CorridorSpec{}}, {}, edr::correction_defaults());
   const Perturbation* p = nullptr;
   for (const Perturbation& x : plan.edrs[0].perturbations)
     if (x.slot == Slot::Inertia1) p = &x;
@@ -546,7 +546,7 @@ TEST(MonteCarlo, EstimatedInertiaCarriesTheMeasuredSpread) {
   const double estimate = plan.best.body_1.yaw_inertia_kgm2;
   EXPECT_NEAR(estimate, 2490.2, 0.1);
   EXPECT_NEAR(p->sigma[0], 0.0786 * estimate, 1e-9);
-  const McResult r = run_monte_carlo(s, config(200, {scenario::CorridorDef{}}));
+  const McResult r = run_monte_carlo(s, config(200, {scenario::CorridorSpec{}}));
   EXPECT_EQ(r.inputs.size(), inputs.size());
   EXPECT_EQ(r.inputs.back().target, "vehicles.chevy.yaw_inertia");
 }
@@ -591,7 +591,7 @@ TEST(MonteCarlo, SampledPdofIsTheUnwrappedAngle) {
       u.hi = {6.0, 2.0};
     }
   }
-  const Plan plan = make_plan(s, {scenario::CorridorDef{}, scenario::paper_corridor()}, {}, edr::correction_defaults());
+  const Plan plan = make_plan(s, {scenario::CorridorSpec{}, scenario::paper_corridor()}, {}, edr::correction_defaults());
   for (const EdrPlan& e : plan.edrs) EXPECT_EQ(e.key, edr_key(plan.seed, e.index));
   EXPECT_EQ(stream_key_of(trial_key(edr_key(plan.seed, 2), 17), 5), stream_key(plan.seed, 2, 17, 5));
   double max_err = 0.0, lowest = 0.0, highest = 0.0;

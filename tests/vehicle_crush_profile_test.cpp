@@ -21,8 +21,8 @@ scenario::CrushProfileEvidence profile(double L_in, double D_in, std::vector<dou
   return p;
 }
 
-scenario::VehicleDef chevy() {
-  scenario::VehicleDef v;
+scenario::VehicleSpec chevy() {
+  scenario::VehicleSpec v;
   v.id = "chevy";
   v.length_m = 190 * kIn;
   v.wheelbase_m = 107 * kIn;

@@ -19,7 +19,7 @@ TEST(Inertia, MacInnisReproducesAppendix2) {
 }
 
 TEST(Inertia, GivenValueWinsAndSaysSo) {
-  scenario::VehicleDef v;
+  scenario::VehicleSpec v;
   v.mass_kg = 1000;
   v.length_m = 4.5;
   v.wheelbase_m = 2.7;

@@ -25,8 +25,8 @@ double signed_area(const std::vector<Vec2>& v) {
   return a2 / 2;
 }
 
-scenario::VehicleDef chevy() {
-  scenario::VehicleDef v;
+scenario::VehicleSpec chevy() {
+  scenario::VehicleSpec v;
   v.id = "chevy";
   v.length_m = 190 * kIn;                        // Appendix 2: OL1
   v.wheelbase_m = 107 * kIn;                     // Appendix 2: WB1
@@ -67,7 +67,7 @@ TEST(RectangleOutline, FromTheBundledScenario) {
 }
 
 TEST(RectangleOutline, MissingWidthNamesTheKeyAndTheVehicle) {
-  scenario::VehicleDef v = chevy();
+  scenario::VehicleSpec v = chevy();
   v.width_m.reset();
   try {
     rectangle_outline(v);
@@ -83,7 +83,7 @@ TEST(RectangleOutline, MissingWidthNamesTheKeyAndTheVehicle) {
 }
 
 TEST(RectangleOutline, MissingFrontBumperNamesBothKeys) {
-  scenario::VehicleDef v = chevy();
+  scenario::VehicleSpec v = chevy();
   v.front_bumper_to_cg_m.reset();
   try {
     rectangle_outline(v);
@@ -97,12 +97,12 @@ TEST(RectangleOutline, MissingFrontBumperNamesBothKeys) {
 }
 
 TEST(RectangleOutline, RefusesABodyThatDoesNotSurroundTheCg) {
-  for (const auto change : {+[](scenario::VehicleDef& v) { v.width_m = 0.0; },
-                            +[](scenario::VehicleDef& v) { v.width_m = std::nan(""); },
-                            +[](scenario::VehicleDef& v) { v.length_m = 0.0; },
-                            +[](scenario::VehicleDef& v) { v.front_bumper_to_cg_m = v.length_m; },
-                            +[](scenario::VehicleDef& v) { v.front_bumper_to_cg_m = -0.1; }}) {
-    scenario::VehicleDef v = chevy();
+  for (const auto change : {+[](scenario::VehicleSpec& v) { v.width_m = 0.0; },
+                            +[](scenario::VehicleSpec& v) { v.width_m = std::nan(""); },
+                            +[](scenario::VehicleSpec& v) { v.length_m = 0.0; },
+                            +[](scenario::VehicleSpec& v) { v.front_bumper_to_cg_m = v.length_m; },
+                            +[](scenario::VehicleSpec& v) { v.front_bumper_to_cg_m = -0.1; }}) {
+    scenario::VehicleSpec v = chevy();
     change(v);
     EXPECT_THROW(rectangle_outline(v), InputError);
   }
@@ -168,7 +168,7 @@ TEST(PolygonOutline, RefusesInvalidPolygonsWithAReason) {
 // A given outline replaces the rectangle: the same vertices (in the documented winding, whichever
 // the file used), at the key's location for any error; without one the rectangle is used.
 TEST(VehicleOutline, AGivenPolygonReplacesTheRectangle) {
-  scenario::VehicleDef v = chevy();
+  scenario::VehicleSpec v = chevy();
   EXPECT_EQ(vehicle_outline(v).vertices_B_m, rectangle_outline(v).vertices_B_m);
   // A body with chamfered front corners, listed clockwise seen from above (the other winding).
   const std::vector<Vec2> chamfered = {Vec2(2.0, -0.6), Vec2(1.7, -0.85), Vec2(-2.8, -0.85), Vec2(-2.8, 0.85),
@@ -185,7 +185,7 @@ TEST(VehicleOutline, AGivenPolygonReplacesTheRectangle) {
 }
 
 TEST(VehicleOutline, APolygonThatDoesNotHoldTheCgIsAnInputError) {
-  scenario::VehicleDef v = chevy();
+  scenario::VehicleSpec v = chevy();
   // Measured from the rear bumper instead of the CG: the whole polygon lies ahead of x = 0.
   v.outline_B_m = std::vector<Vec2>{Vec2(0.5, -0.9), Vec2(5.3, -0.9), Vec2(5.3, 0.9), Vec2(0.5, 0.9)};
   v.outline_where = InputLocation{"test.toml", 40, "vehicles[0].outline"};

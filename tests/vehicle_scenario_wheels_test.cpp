@@ -13,8 +13,8 @@ namespace crashfit::vehicle {
 namespace vehicle_scenario_wheels_test {
 
 // The IPTM Chevrolet (scenarios/iptm-2018-test3.toml) in SI.
-scenario::VehicleDef chevy_def() {
-  scenario::VehicleDef v;
+scenario::VehicleSpec chevy_def() {
+  scenario::VehicleSpec v;
   v.id = "chevy";
   v.mass_kg = 1284.6;
   v.wheelbase_m = 2.7178;
@@ -26,7 +26,7 @@ scenario::VehicleDef chevy_def() {
 }
 
 TEST(ScenarioWheels, FromAScenarioVehicle) {
-  scenario::VehicleDef v = chevy_def();
+  scenario::VehicleSpec v = chevy_def();
   const WheelLayout w = wheel_layout(v, LoadTransfer::Static);
   EXPECT_DOUBLE_EQ(w.r_BT_m[RR].x(), -(2.7178 - 0.98450));
   EXPECT_DOUBLE_EQ(w.r_BT_m[RR].y(), 0.5 * 1.50876);
@@ -35,7 +35,7 @@ TEST(ScenarioWheels, FromAScenarioVehicle) {
   EXPECT_DOUBLE_EQ(wheel_layout(v, LoadTransfer::QuasiStatic).cg_height_m, 0.53);
 }
 
-void expect_input_error(const scenario::VehicleDef& v, LoadTransfer lt, const std::string& key) {
+void expect_input_error(const scenario::VehicleSpec& v, LoadTransfer lt, const std::string& key) {
   try {
     wheel_layout(v, lt);
     ADD_FAILURE() << "no InputError for a missing " << key;
@@ -48,7 +48,7 @@ void expect_input_error(const scenario::VehicleDef& v, LoadTransfer lt, const st
 }
 
 TEST(ScenarioWheels, MissingDataIsAnInputErrorNamingTheVehicleAndKey) {
-  scenario::VehicleDef v = chevy_def();
+  scenario::VehicleSpec v = chevy_def();
   v.track_front_m.reset();
   expect_input_error(v, LoadTransfer::Static, "track_front");
   v = chevy_def();
@@ -60,7 +60,7 @@ TEST(ScenarioWheels, MissingDataIsAnInputErrorNamingTheVehicleAndKey) {
 }
 
 TEST(ScenarioWheels, CgOutsideTheWheelbaseIsAnInputError) {
-  scenario::VehicleDef v = chevy_def();
+  scenario::VehicleSpec v = chevy_def();
   v.cg_to_front_axle_m = 3.0;
   EXPECT_THROW(wheel_layout(v, LoadTransfer::Static), InputError);
 }

@@ -6,26 +6,26 @@
 namespace crashfit::uncertainty {
 
 // The lower-bound line of Figure 19: (1 − 10 %)·|Δv|.
-double corridor_lower_magnitude(double m, const scenario::CorridorDef& c) { return (1.0 - c.lower_fraction) * m; }
+double corridor_lower_magnitude(double m, const scenario::CorridorSpec& c) { return (1.0 - c.lower_fraction) * m; }
 
 // The upper-bound line of Figures 19-20: max(Δv_Threshold, |Δv| + Δv_Offset, (1 + 17 %)·|Δv|).
-double corridor_upper_magnitude(double m, const scenario::CorridorDef& c) {
+double corridor_upper_magnitude(double m, const scenario::CorridorSpec& c) {
   return std::max({c.threshold_mps, m + c.offset_mps, (1.0 + c.upper_fraction) * m});
 }
 
-double corridor_low(double reading, const scenario::CorridorDef& c) {
+double corridor_low(double reading, const scenario::CorridorSpec& c) {
   if (c.model == scenario::CorridorModel::None) return reading;
   const double m = corridor_lower_magnitude(std::abs(reading), c);
   return reading < 0.0 ? -m : m;
 }
 
-double corridor_high(double reading, const scenario::CorridorDef& c) {
+double corridor_high(double reading, const scenario::CorridorSpec& c) {
   if (c.model == scenario::CorridorModel::None) return reading;
   const double m = corridor_upper_magnitude(std::abs(reading), c);
   return reading < 0.0 ? -m : m;
 }
 
-Interval corridor_interval(double reading, const scenario::CorridorDef& c) {
+Interval corridor_interval(double reading, const scenario::CorridorSpec& c) {
   if (c.model == scenario::CorridorModel::None) return {reading, reading};
   if (reading == 0.0) {
     const double t = corridor_upper_magnitude(0.0, c);

@@ -20,13 +20,13 @@
 namespace crashfit::uncertainty {
 
 // The bounds' magnitudes for a reading of magnitude m >= 0.
-double corridor_lower_magnitude(double m, const scenario::CorridorDef& c);
-double corridor_upper_magnitude(double m, const scenario::CorridorDef& c);
+double corridor_lower_magnitude(double m, const scenario::CorridorSpec& c);
+double corridor_upper_magnitude(double m, const scenario::CorridorSpec& c);
 
 // The paper's signed bounds (low with the reading's sign; high likewise, and +threshold for a
 // zero reading, whose sign the paper leaves open).
-double corridor_low(double reading, const scenario::CorridorDef& c);
-double corridor_high(double reading, const scenario::CorridorDef& c);
+double corridor_low(double reading, const scenario::CorridorSpec& c);
+double corridor_high(double reading, const scenario::CorridorSpec& c);
 
 // The interval [lo, hi] (lo <= hi) the true value is sampled from, uniformly: between the signed
 // bounds, [−threshold, threshold] for a zero reading, and [reading, reading] for CorridorModel::None.
@@ -34,7 +34,7 @@ struct Interval {
   double lo = 0.0;
   double hi = 0.0;
 };
-Interval corridor_interval(double reading, const scenario::CorridorDef& c);
+Interval corridor_interval(double reading, const scenario::CorridorSpec& c);
 
 // "none", "paper", "custom".
 const char* corridor_model_name(scenario::CorridorModel m);

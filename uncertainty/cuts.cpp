@@ -30,7 +30,7 @@ using geom::cross;  // eq. (66)
 using geom::to_B;
 using geom::to_W;
 
-InputLocation cuts_key(const scenario::Scenario& s, const scenario::CutsScenarioDef& c, const std::string& key) {
+InputLocation cuts_key(const scenario::Scenario& s, const scenario::CutsSpec& c, const std::string& key) {
   return {s.file, c.where.line, "uncertainty.cuts." + key};
 }
 
@@ -41,7 +41,7 @@ const scenario::RestEvidence* rest_of(const scenario::Scenario& s, const std::st
 }
 
 // The target of a documented rest, each component with its tolerance (required).
-RestTarget target_of(const scenario::Scenario& s, const scenario::CutsScenarioDef& c, int role,
+RestTarget target_of(const scenario::Scenario& s, const scenario::CutsSpec& c, int role,
                      const scenario::RestEvidence& e) {
   RestTarget t;
   t.role = role;
@@ -106,13 +106,13 @@ RestResidual rest_residual(const RestTarget& t, const sim::TrajectoryResult& r) 
 
 CutsPlan make_cuts_plan(const scenario::Scenario& s) {
   if (!s.impact) throw InputError({s.file, 0, "impact"}, "the selection cuts need an [impact] section");
-  const scenario::ImpactDef& imp = *s.impact;
+  const scenario::ImpactSpec& imp = *s.impact;
   if (!s.uncertainty || !s.uncertainty->cuts) {
     throw InputError({s.file, s.uncertainty ? s.uncertainty->where.line : 0, "uncertainty.cuts"},
                      "missing table: the selection cuts need [uncertainty.cuts] with the sampling ranges dv1 and "
                      "dv1_direction and the rest tolerances (docs/scenario-format.md)");
   }
-  const scenario::CutsScenarioDef& c = *s.uncertainty->cuts;
+  const scenario::CutsSpec& c = *s.uncertainty->cuts;
   // With a fixed object ([impact.object]) only vehicle 1 moves after the impact: the object has
   // infinite mass (its Δv, eq. 102 with m2 → ∞, is zero), and there is no second rest to match.
   const bool object = imp.object.has_value();
@@ -134,7 +134,7 @@ CutsPlan make_cuts_plan(const scenario::Scenario& s) {
   p.vehicle_1 = imp.vehicle_1;
   p.vehicle_2 = imp.vehicle_2;
   p.ranges = c;
-  const scenario::VehicleDef* v[2] = {scenario::find_vehicle(s, imp.vehicle_1),
+  const scenario::VehicleSpec* v[2] = {scenario::find_vehicle(s, imp.vehicle_1),
                                       object ? nullptr : scenario::find_vehicle(s, imp.vehicle_2)};
   p.m1_kg = v[0]->mass_kg;
   p.m2_kg = object ? std::numeric_limits<double>::infinity() : v[1]->mass_kg;
@@ -173,12 +173,12 @@ CutsPlan make_cuts_plan(const scenario::Scenario& s) {
 
   // Pre-impact states: vehicle 1 at its motion's position, vehicle 2 at its own or placed so that
   // its impulse centroid meets vehicle 1's (as the impact stage places it).
-  const scenario::MotionDef& m1 = *imp.motion_1;
+  const scenario::MotionSpec& m1 = *imp.motion_1;
   const Vec2 r1_W = *m1.position_W_m;
   p.pre[0] = sim::initial_state(r1_W, m1.heading_rad, to_B(m1.heading_rad, m1.v_W_mps), m1.yaw_rate_radps);
   p.pre[1] = sim::TrajectoryState::Zero();
   if (imp.motion_2) {
-    const scenario::MotionDef& m2 = *imp.motion_2;
+    const scenario::MotionSpec& m2 = *imp.motion_2;
     const Vec2 r2_W = m2.position_W_m ? *m2.position_W_m
                                       : Vec2(r1_W + to_W(m1.heading_rad, imp.r_1P_m) - to_W(m2.heading_rad, imp.r_2P_m));
     p.pre[1] = sim::initial_state(r2_W, m2.heading_rad, to_B(m2.heading_rad, m2.v_W_mps), m2.yaw_rate_radps);

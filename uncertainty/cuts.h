@@ -89,7 +89,7 @@ struct CutsPlan {
   edr::Vec2 r_1P_m = edr::Vec2::Zero();  // best impulse centroid of vehicle 1 (eq. 67)
   std::array<sim::TrajectoryModel, 2> model;
   std::array<sim::TrajectoryState, 2> pre;  // pre-impact state of each vehicle (earth frame)
-  scenario::CutsScenarioDef ranges;
+  scenario::CutsSpec ranges;
   std::vector<RestTarget> targets;  // vehicle 1's rest first, then vehicle 2's if documented
   bool simulate_2 = false;          // vehicle 2 has a documented rest: Δω2 is sampled and simulated
 };
@@ -130,7 +130,7 @@ struct CutsResult : StudyHeader {
   std::uint64_t not_at_rest = 0;
   std::uint64_t sim_failures = 0;
   bool domega2_simulated = false;
-  scenario::CutsScenarioDef ranges;
+  scenario::CutsSpec ranges;
   // The bounds; nullopt when no sample was accepted. |Δω2| is [0, inf) unless simulated.
   std::optional<SelectionCut> cut;
   std::vector<CutSample> sample_results;  // by index
@@ -182,7 +182,7 @@ struct WeightedRun {
 
 struct WeightedResult : StudyHeader {
   std::uint64_t trials = 0;
-  std::vector<scenario::CorridorDef> corridors;
+  std::vector<scenario::CorridorSpec> corridors;
   std::vector<RestTarget> targets;
   std::vector<WeightedRun> runs;  // edr-major, corridor-minor
   sim::TrajectoryDef trajectory;  // the solver settings the runs used (vehicle 1's)

@@ -95,8 +95,8 @@ E choice(const Reader& rd, const json& j, const char* key, const std::string& pa
   return *e;
 }
 
-scenario::CorridorDef corridor_from(const Reader& rd, const json& j, const std::string& path) {
-  scenario::CorridorDef c;
+scenario::CorridorSpec corridor_from(const Reader& rd, const json& j, const std::string& path) {
+  scenario::CorridorSpec c;
   c.model = choice(rd, j, "model", path, scenario::kCorridorModels,
                    [](const std::string& w) { return "unknown corridor model \"" + w + "\""; });
   c.threshold_mps = rd.number(j, "threshold_mps", path);
@@ -180,7 +180,7 @@ const char* input_kind_name(scenario::UncertainTarget k) {
   return "?";
 }
 
-json corridor_json(const scenario::CorridorDef& c) {
+json corridor_json(const scenario::CorridorSpec& c) {
   return {{"model", corridor_model_name(c.model)},
           {"threshold_mps", c.threshold_mps},
           {"offset_mps", c.offset_mps},

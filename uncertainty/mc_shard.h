@@ -30,7 +30,7 @@ units::Dimension input_dimension(scenario::UncertainTarget k);
 // lo<sfx>, hi<sfx>, sigma<sfx>, truncate_sigma, relative, axes, basis} with <sfx> naming the
 // offsets' SI unit (_m, _rad, _kg, _kgm2, "" or _fraction when relative); the selection cut's
 // bounds {lo, hi} (null for ±inf), or null when there is no cut.
-nlohmann::json corridor_json(const scenario::CorridorDef& c);
+nlohmann::json corridor_json(const scenario::CorridorSpec& c);
 nlohmann::json input_json(const scenario::UncertainInput& u);
 nlohmann::json cut_json(const SelectionCut& c);
 

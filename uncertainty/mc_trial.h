@@ -124,7 +124,7 @@ struct Plan {
   edr::ImpactInputs best;  // the impact's best inputs (impact roles)
   edr::ClosingKnowledge closing;  // impact.at_rest or a departure direction (Appendix 1)
   std::vector<EdrPlan> edrs;
-  std::vector<scenario::CorridorDef> corridors;
+  std::vector<scenario::CorridorSpec> corridors;
   std::vector<RunPlan> runs;  // edr-major: runs[e·corridors + c]
   SelectionCut cut;
   edr::CorrectionDef correction;
@@ -135,7 +135,7 @@ struct Plan {
 // distribution leaves the physical range (restitution outside [0, 1], a mass or inertia <= 0), or
 // a corridor along the module's x axis meets an EDR without a mounting yaw. Precondition: the
 // impulse centroids are resolved (vehicle::resolve_impulse_centroids).
-Plan make_plan(const scenario::Scenario& s, const std::vector<scenario::CorridorDef>& corridors,
+Plan make_plan(const scenario::Scenario& s, const std::vector<scenario::CorridorSpec>& corridors,
                const SelectionCut& cut, const edr::CorrectionDef& correction);
 
 // Trial `trial` of one run: samples the inputs and the reading, corrects, measures. Pure and

@@ -17,7 +17,7 @@ namespace crashfit::uncertainty {
 
 using edr::Vec2;
 using scenario::CorridorComponents;
-using scenario::CorridorDef;
+using scenario::CorridorSpec;
 using scenario::CorridorModel;
 using scenario::DistributionKind;
 using scenario::UncertainInput;
@@ -62,8 +62,8 @@ std::string number(double x) {
 }
 
 // An input's perturbation for the trial loop, with percentages resolved and its support checked.
-Perturbation resolve(const UncertainInput& u, const edr::ImpactInputs& best, const scenario::ImpactDef& imp,
-                     const scenario::EdrDef* edr_def, units::DisplaySystem display) {
+Perturbation resolve(const UncertainInput& u, const edr::ImpactInputs& best, const scenario::ImpactSpec& imp,
+                     const scenario::EdrSpec* edr_def, units::DisplaySystem display) {
   Perturbation p;
   p.distribution = u.distribution;
   p.components = u.components;
@@ -130,7 +130,7 @@ Perturbation resolve(const UncertainInput& u, const edr::ImpactInputs& best, con
   return p;
 }
 
-CorridorPlan corridor_plan(const EdrPlan& e, const CorridorDef& c) {
+CorridorPlan corridor_plan(const EdrPlan& e, const CorridorSpec& c) {
   CorridorPlan cp;
   if (c.model == CorridorModel::None) return cp;
   cp.active = true;
@@ -147,7 +147,7 @@ CorridorPlan corridor_plan(const EdrPlan& e, const CorridorDef& c) {
   return cp;
 }
 
-bool same_corridor(const CorridorDef& a, const CorridorDef& b) {
+bool same_corridor(const CorridorSpec& a, const CorridorSpec& b) {
   return a.model == b.model && a.threshold_mps == b.threshold_mps && a.offset_mps == b.offset_mps &&
          a.lower_fraction == b.lower_fraction && a.upper_fraction == b.upper_fraction && a.components == b.components;
 }
@@ -285,7 +285,7 @@ std::vector<UncertainInput> monte_carlo_inputs(const scenario::Scenario& s) {
   std::vector<UncertainInput> inputs = s.uncertainty ? s.uncertainty->inputs : std::vector<UncertainInput>{};
   if (!s.impact) return inputs;
   for (const std::string& id : {s.impact->vehicle_1, s.impact->vehicle_2}) {
-    const scenario::VehicleDef* v = scenario::find_vehicle(s, id);
+    const scenario::VehicleSpec* v = scenario::find_vehicle(s, id);
     if (v == nullptr || v->yaw_inertia_kgm2) continue;
     const bool targeted = std::any_of(inputs.begin(), inputs.end(), [&](const UncertainInput& u) {
       return u.kind == UncertainTarget::YawInertia && u.vehicle == id;
@@ -309,12 +309,12 @@ std::vector<UncertainInput> monte_carlo_inputs(const scenario::Scenario& s) {
   return inputs;
 }
 
-Plan make_plan(const scenario::Scenario& s, const std::vector<CorridorDef>& corridors, const SelectionCut& cut,
+Plan make_plan(const scenario::Scenario& s, const std::vector<CorridorSpec>& corridors, const SelectionCut& cut,
                const edr::CorrectionDef& correction) {
   Plan plan;
   plan.seed = s.seed;
   plan.best = edr::impact_inputs(s);  // throws without [impact]
-  const scenario::ImpactDef& imp = *s.impact;
+  const scenario::ImpactSpec& imp = *s.impact;
   plan.closing = edr::closing_knowledge(imp);
   plan.corridors = corridors;
   plan.cut = cut;
@@ -322,8 +322,8 @@ Plan make_plan(const scenario::Scenario& s, const std::vector<CorridorDef>& corr
   const std::vector<UncertainInput> inputs = monte_carlo_inputs(s);
 
   std::size_t index = 0;
-  for (const scenario::VehicleDef& v : s.vehicles) {
-    for (const scenario::EdrDef& e : v.edrs) {
+  for (const scenario::VehicleSpec& v : s.vehicles) {
+    for (const scenario::EdrSpec& e : v.edrs) {
       EdrPlan ep;
       ep.index = index++;
       ep.key = edr_key(plan.seed, ep.index);
@@ -349,7 +349,7 @@ Plan make_plan(const scenario::Scenario& s, const std::vector<CorridorDef>& corr
   if (plan.edrs.empty()) throw InputError({s.file, 0, "vehicles.edrs"}, "the scenario has no EDRs to correct");
   // An input whose vehicle or EDR has no EDR run still has its support checked.
   for (const UncertainInput& u : inputs) {
-    const scenario::EdrDef* e = nullptr;
+    const scenario::EdrSpec* e = nullptr;
     if (u.kind == UncertainTarget::EdrPosition) {
       for (const auto& v : s.vehicles)
         for (const auto& x : v.edrs)
@@ -358,10 +358,10 @@ Plan make_plan(const scenario::Scenario& s, const std::vector<CorridorDef>& corr
     (void)resolve(u, plan.best, imp, e, s.display);
   }
   if (corridors.empty()) throw InputError({s.file, 0, "uncertainty.corridor"}, "no corridor to run (internal)");
-  for (const CorridorDef& c : corridors) {
+  for (const CorridorSpec& c : corridors) {
     if (c.model == CorridorModel::None || c.components != CorridorComponents::Longitudinal) continue;
-    for (const scenario::VehicleDef& v : s.vehicles) {
-      for (const scenario::EdrDef& e : v.edrs) {
+    for (const scenario::VehicleSpec& v : s.vehicles) {
+      for (const scenario::EdrSpec& e : v.edrs) {
         if (e.mounting_known) continue;
         InputLocation where = c.where.file.empty() ? e.where : c.where;
         throw InputError(where,
@@ -652,7 +652,7 @@ bool same_result(const McResult& a, const McResult& b) {
          same_correction(a.correction, b.correction) && a.runs == b.runs;
 }
 
-scenario::CorridorDef default_corridor(const scenario::Scenario& s) {
+scenario::CorridorSpec default_corridor(const scenario::Scenario& s) {
   if (s.uncertainty && s.uncertainty->corridor && s.uncertainty->corridor->model != scenario::CorridorModel::None) {
     return *s.uncertainty->corridor;
   }

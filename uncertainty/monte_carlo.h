@@ -79,7 +79,7 @@ struct McConfig {
   Shard shard;                                   // {0, 1}: all of them
   unsigned threads = 0;                          // 0: all of oneTBB's default concurrency
   std::optional<double> time_budget_s;           // stop after the wave in which it ran out
-  std::vector<scenario::CorridorDef> corridors;  // at least one; e.g. none and the paper's
+  std::vector<scenario::CorridorSpec> corridors;  // at least one; e.g. none and the paper's
   SelectionCut cut;
   McDef def = mc_defaults();
   // Called on the calling thread between waves with (trials done, trials of this run).
@@ -93,7 +93,7 @@ struct McResult : StudyHeader {
   Shard shard;
   bool stopped_by_time_budget = false;
   std::vector<scenario::UncertainInput> inputs;  // as read (locations are not kept by merges)
-  std::vector<scenario::CorridorDef> corridors;
+  std::vector<scenario::CorridorSpec> corridors;
   SelectionCut cut;
   edr::CorrectionDef correction;
   std::vector<RunResult> runs;  // edr-major, corridor-minor
@@ -105,7 +105,7 @@ struct McResult : StudyHeader {
 
 // The corridor a study applies when none is asked for: [uncertainty.corridor] when it names one,
 // else the paper's (Figures 21 and 22): the EDRs' accuracy is part of the uncertainty.
-scenario::CorridorDef default_corridor(const scenario::Scenario& s);
+scenario::CorridorSpec default_corridor(const scenario::Scenario& s);
 
 // Runs the Monte Carlo. Throws InputError (make_plan; trials outside 1..kMaxTrials; a shard K/N
 // with K >= N). Never throws for a failed trial.

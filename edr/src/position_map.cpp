@@ -23,7 +23,7 @@ double sign_of(double v) { return v < 0.0 ? -1.0 : 1.0; }
 // The breakpoint of the upper bound in reading terms, offset/upper (17.06 kph for the paper's
 // corridor): |d| + offset = (1 + upper)·|d| there. Infinite when upper = 0 (the offset branch
 // never ends).
-double reading_breakpoint(const scenario::CorridorDef& c) {
+double reading_breakpoint(const scenario::CorridorSpec& c) {
   return c.upper_fraction > 0.0 ? c.offset_mps / c.upper_fraction : std::numeric_limits<double>::infinity();
 }
 
@@ -56,7 +56,7 @@ Vec2 correct_back(const Vec2& reading, const MapInput& c) {
 // Figures 19-20: Δv_EDR = 0 below the threshold, Δv_True − Δv_Offset above it, and the 17 % branch
 // of the upper bound, true = (1 + upper)·EDR, beyond the true-value breakpoint
 // (1 + upper)·offset/upper.
-double upper_corridor_reading(double true_mps, const scenario::CorridorDef& c) {
+double upper_corridor_reading(double true_mps, const scenario::CorridorSpec& c) {
   const double m = std::abs(true_mps);
   if (m < c.threshold_mps) return 0.0;
   const double d_break = reading_breakpoint(c);
@@ -64,7 +64,7 @@ double upper_corridor_reading(double true_mps, const scenario::CorridorDef& c) {
   return sign_of(true_mps) * std::max(d, 0.0);
 }
 
-double corrected_reading(double reading_mps, const scenario::CorridorDef& c) {
+double corrected_reading(double reading_mps, const scenario::CorridorSpec& c) {
   if (reading_mps == 0.0) return c.offset_mps;  // Figure 30: 0 kph -> 2.9 kph
   const double m = std::abs(reading_mps);
   const double t = m <= reading_breakpoint(c) ? m + c.offset_mps : (1.0 + c.upper_fraction) * m;
@@ -151,7 +151,7 @@ std::string distance_text(double m, units::DisplaySystem display) {
 
 MapTruth map_truth(const scenario::Scenario& s, const std::string& accelerometer_id) {
   if (!s.impact) throw InputError({s.file, 0, "impact"}, "the position maps need an [impact] table (impulse centroid)");
-  const scenario::ImpactDef& imp = *s.impact;
+  const scenario::ImpactSpec& imp = *s.impact;
   const scenario::AccelerometerEvidence* chosen = nullptr;
   const auto in_impact = [&](const scenario::AccelerometerEvidence& a) {
     return a.vehicle == imp.vehicle_1 || a.vehicle == imp.vehicle_2;
@@ -201,7 +201,7 @@ MapTruth map_truth(const scenario::Scenario& s, const std::string& accelerometer
   return t;
 }
 
-scenario::CorridorDef map_corridor(const scenario::Scenario& s) {
+scenario::CorridorSpec map_corridor(const scenario::Scenario& s) {
   if (s.uncertainty && s.uncertainty->corridor && s.uncertainty->corridor->model != scenario::CorridorModel::None) {
     return *s.uncertainty->corridor;
   }

@@ -8,17 +8,17 @@ namespace crashfit::edr {
 namespace {
 
 using scenario::Scenario;
-using scenario::VehicleDef;
+using scenario::VehicleSpec;
 
 using geom::direction;
 
-BodyParams body(const VehicleDef& v, const vehicle::YawInertia& inertia, const Vec2& r_P) {
+BodyParams body(const VehicleSpec& v, const vehicle::YawInertia& inertia, const Vec2& r_P) {
   return {v.mass_kg, inertia.value_kgm2, r_P};
 }
 
 // The R0 point of a vehicle is best taken from a laboratory accelerometer at its CG (the truth the
 // paper's Figures 27-32 use), else from the first EDR that corrected cleanly.
-VehicleR0 vehicle_r0(const Scenario& s, const VehicleDef& v, const BodyParams& b,
+VehicleR0 vehicle_r0(const Scenario& s, const VehicleSpec& v, const BodyParams& b,
                      const std::vector<EdrCorrection>& edrs) {
   const double k_sq = b.yaw_inertia_kgm2 / b.mass_kg;
   VehicleR0 out{&v, r0_line(b.r_P_m, k_sq), std::nullopt, "no corrected Δv on this vehicle"};
@@ -44,7 +44,7 @@ VehicleR0 vehicle_r0(const Scenario& s, const VehicleDef& v, const BodyParams& b
 
 }  // namespace
 
-ClosingKnowledge closing_knowledge(const scenario::ImpactDef& imp) {
+ClosingKnowledge closing_knowledge(const scenario::ImpactSpec& imp) {
   return {at_rest_role(imp), imp.departure_1_rad, imp.departure_2_rad};
 }
 
@@ -96,15 +96,15 @@ namespace {
 
 ImpactInputs impact_inputs(const Scenario& s) {
   if (!s.impact) throw_no_impact(s);
-  const scenario::ImpactDef& imp = *s.impact;
+  const scenario::ImpactSpec& imp = *s.impact;
   assert(imp.centroids_resolved && "run vehicle::resolve_impulse_centroids first");
   if (imp.object) {
     throw InputError({s.file, imp.where.line, "impact.object"},
                      "the paper's EDR correction (eqs. 61-105) is a model of two vehicles, and this impact is with the "
                      "fixed object " + imp.object->name + ": use `crashfit impact`, `simulate`, `fit` or `report`");
   }
-  const VehicleDef* v1 = scenario::find_vehicle(s, imp.vehicle_1);
-  const VehicleDef* v2 = scenario::find_vehicle(s, imp.vehicle_2);
+  const VehicleSpec* v1 = scenario::find_vehicle(s, imp.vehicle_1);
+  const VehicleSpec* v2 = scenario::find_vehicle(s, imp.vehicle_2);
   if (!v1 || !v2) throw InputError(imp.where, "impact refers to an unknown vehicle");
   ImpactInputs in;
   in.body_1 = body(*v1, vehicle::yaw_inertia(*v1), imp.r_1P_m);
@@ -114,12 +114,12 @@ ImpactInputs impact_inputs(const Scenario& s) {
   return in;
 }
 
-AtRest at_rest_role(const scenario::ImpactDef& imp) {
+AtRest at_rest_role(const scenario::ImpactSpec& imp) {
   if (!imp.at_rest) return AtRest::Unknown;
   return *imp.at_rest == imp.vehicle_1 ? AtRest::Vehicle1 : AtRest::Vehicle2;
 }
 
-CorrectionInput edr_correction_input(const Scenario& s, const VehicleDef& v, const scenario::EdrDef& e) {
+CorrectionInput edr_correction_input(const Scenario& s, const VehicleSpec& v, const scenario::EdrSpec& e) {
   const ImpactInputs imp = impact_inputs(s);
   if (v.id != s.impact->vehicle_1 && v.id != s.impact->vehicle_2) {
     throw InputError(e.where, "EDR \"" + e.id + "\" is on vehicle \"" + v.id + "\", which is not in the impact");
@@ -151,9 +151,9 @@ ScenarioCorrection correct_scenario(const Scenario& s, const std::optional<std::
                                     const CorrectionDef& def) {
   InputLocation file_only{s.file, 0, ""};
   const ImpactInputs bodies = impact_inputs(s);  // throws without [impact] or with unknown vehicles
-  const scenario::ImpactDef& imp = *s.impact;
-  const VehicleDef* v1 = scenario::find_vehicle(s, imp.vehicle_1);
-  const VehicleDef* v2 = scenario::find_vehicle(s, imp.vehicle_2);
+  const scenario::ImpactSpec& imp = *s.impact;
+  const VehicleSpec* v1 = scenario::find_vehicle(s, imp.vehicle_1);
+  const VehicleSpec* v2 = scenario::find_vehicle(s, imp.vehicle_2);
 
   ScenarioCorrection out;
   out.inertia_1 = vehicle::yaw_inertia(*v1);
@@ -192,8 +192,8 @@ ScenarioCorrection correct_scenario(const Scenario& s, const std::optional<std::
   }
 
   bool found = false;
-  for (const VehicleDef& v : s.vehicles) {
-    for (const scenario::EdrDef& e : v.edrs) {
+  for (const VehicleSpec& v : s.vehicles) {
+    for (const scenario::EdrSpec& e : v.edrs) {
       if (only_edr && e.id != *only_edr) continue;
       found = true;
       const bool is_1 = v.id == v1->id;
@@ -224,7 +224,7 @@ ScenarioCorrection correct_scenario(const Scenario& s, const std::optional<std::
     if (only_edr) throw InputError(file_only, "no EDR has the id \"" + *only_edr + "\" (--edr)");
     throw InputError({s.file, 0, "vehicles.edrs"}, "the scenario has no EDRs to correct");
   }
-  for (const VehicleDef* v : {v1, v2}) {
+  for (const VehicleSpec* v : {v1, v2}) {
     for (const auto& e : out.edrs) {
       if (e.vehicle == v) {
         out.r0.push_back(vehicle_r0(s, *v, v == v1 ? b1 : b2, out.edrs));

@@ -1,4 +1,4 @@
-// [uncertainty.cuts] (scenario/cuts_def.h): the sampling ranges and rest tolerances of the cuts.
+// [uncertainty.cuts] (scenario/cuts.h): the sampling ranges and rest tolerances of the cuts.
 #include <cstdint>
 #include <numbers>
 
@@ -31,9 +31,9 @@ std::array<double, 2> read_range(const Table& t, std::string_view key, Dimension
 
 }  // namespace
 
-CutsScenarioDef read_cuts(const Table& t) {
+CutsSpec read_cuts(const Table& t) {
   check_keys(t, kCutsKeys);
-  CutsScenarioDef c;
+  CutsSpec c;
   c.where = table_location(t);
   if (const toml::node* n = t.node->get("samples")) {
     const std::string limit = std::to_string(kMaxCutSamples);

@@ -1,4 +1,4 @@
-// [fit] (scenario/fit_def.h): the free parameters with their bounds and priors, the targets, the
+// [fit] (scenario/fit.h): the free parameters with their bounds and priors, the targets, the
 // algorithm settings and the variants; optimizer::make_fit_problem checks the combinations.
 #include <algorithm>
 #include <utility>
@@ -44,10 +44,10 @@ double fit_value(const toml::node& n, const InputLocation& where, Dimension d, s
   return quantity_from(n, where, d).si;
 }
 
-// A parameter's prior (scenario/fit_def.h FitPriorDef): uniform over the bounds unless `prior`
+// A parameter's prior (scenario/fit.h FitPriorSpec): uniform over the bounds unless `prior`
 // says normal (prior_mean, prior_sd) or triangular (prior_mode); either of those cites its source.
-FitPriorDef read_fit_prior(const Table& t, Dimension d, std::string_view example, double lower, double upper) {
-  FitPriorDef pr;
+FitPriorSpec read_fit_prior(const Table& t, Dimension d, std::string_view example, double lower, double upper) {
+  FitPriorSpec pr;
   const auto value = [&](std::string_view key) -> std::optional<double> {
     const toml::node* n = t.node->get(key);
     if (n == nullptr) return std::nullopt;
@@ -123,9 +123,9 @@ Dimension bound_dimension(FitBoundQuantity q) {
   return Dimension::Speed;
 }
 
-FitParameterDef read_fit_parameter(const Table& t, const Scenario& s) {
+FitParameterSpec read_fit_parameter(const Table& t, const Scenario& s) {
   check_keys(t, kFitParameterKeys);
-  FitParameterDef p;
+  FitParameterSpec p;
   p.where = table_location(t);
   p.kind = req_enum(t, "parameter", kFitParameterKinds);
   const ParameterUnit unit = parameter_unit(p.kind);
@@ -156,9 +156,9 @@ FitParameterDef read_fit_parameter(const Table& t, const Scenario& s) {
   return p;
 }
 
-FitTargetDef read_fit_target(const Table& t, const Scenario& s) {
+FitTargetSpec read_fit_target(const Table& t, const Scenario& s) {
   check_keys(t, kFitTargetKeys);
-  FitTargetDef g;
+  FitTargetSpec g;
   g.where = table_location(t);
   g.kind = req_enum(t, "target", kFitTargetKinds);
   g.vehicle = req_vehicle_ref(t, "vehicle", s);
@@ -214,8 +214,8 @@ FitTargetDef read_fit_target(const Table& t, const Scenario& s) {
 }
 
 // [fit.variants.NAME]: each a table with a description and more parameters and/or targets.
-std::vector<FitVariantDef> read_fit_variants(const Table& fit, const Scenario& s) {
-  std::vector<FitVariantDef> out;
+std::vector<FitVariantSpec> read_fit_variants(const Table& fit, const Scenario& s) {
+  std::vector<FitVariantSpec> out;
   const auto variants = opt_table(fit, "variants", "[fit.variants]");
   if (!variants) return out;
   for (auto&& [k, v] : *variants->node) {
@@ -229,7 +229,7 @@ std::vector<FitVariantDef> read_fit_variants(const Table& fit, const Scenario& s
     if (!id_ok) fail(at, "invalid variant name " + quote(name) + ": expected the characters A-Z, a-z, 0-9, _ and -, such as \"laboratory\"");
     const Table t{vt, key_path(*variants, name), "[fit.variants." + name + "]", fit.file};
     check_keys(t, kFitVariantKeys);
-    FitVariantDef d;
+    FitVariantSpec d;
     d.name = name;
     d.where = table_location(t);
     d.description = req_text(t, "description", "with laboratory instrumentation: the rate gyro's peak yaw rate");
@@ -250,9 +250,9 @@ std::vector<FitVariantDef> read_fit_variants(const Table& fit, const Scenario& s
 
 }  // namespace
 
-FitDef read_fit(const Table& t, const Scenario& s) {
+FitSpec read_fit(const Table& t, const Scenario& s) {
   check_keys(t, kFitKeys);
-  FitDef f;
+  FitSpec f;
   f.where = table_location(t);
   if (t.node->get("description") != nullptr) f.description = req_text(t, "description", "the Chevy's documented rest and the impact point");
   if (t.node->get("global") != nullptr) {

@@ -42,9 +42,9 @@ void read_centroid(const Table& t, std::string_view key, Vec2& r_P, std::optiona
   r_P = req_vec2(t, key, Dimension::Length);
 }
 
-MotionDef read_motion(const Table& t, bool position_required) {
+MotionSpec read_motion(const Table& t, bool position_required) {
   check_keys(t, kMotionKeys);
-  MotionDef m;
+  MotionSpec m;
   m.where = table_location(t);
   m.position_W_m = position_required ? req_vec2(t, "position", Dimension::Length)
                                      : opt_vec2(t, "position", Dimension::Length);
@@ -71,7 +71,7 @@ MotionDef read_motion(const Table& t, bool position_required) {
 
 // The impulse model's keys, the same for two vehicles and for a fixed object: restitution, model,
 // impulse_ratio, friction, normal.
-void read_impulse_model(const Table& t, ImpactDef& im) {
+void read_impulse_model(const Table& t, ImpactSpec& im) {
   im.restitution = req_number(t, "restitution", "0.15");
   if (!(im.restitution >= 0.0 && im.restitution <= 1.0)) {
     fail(key_location(t, "restitution"),
@@ -105,9 +105,9 @@ void read_impulse_model(const Table& t, ImpactDef& im) {
 
 // [impact.object]: a wall (two points of its face line), a pole (centre and diameter) or a convex
 // polygon (given, or the name of a [[road.obstacles]] entry, resolved once [road] is read).
-FixedObjectDef read_object(const Table& t) {
+FixedObjectSpec read_object(const Table& t) {
   check_keys(t, kObjectKeys);
-  FixedObjectDef o;
+  FixedObjectSpec o;
   o.where = table_location(t);
   o.name = req_text(t, "name", "rigid barrier");
   o.kind = req_enum(t, "kind", kFixedObjectKinds);
@@ -173,9 +173,9 @@ constexpr std::array<std::string_view, 7> kSecondVehicleKeys = {"vehicle_2",   "
 
 }  // namespace
 
-ImpactDef read_impact(const Table& t, const Scenario& s) {
+ImpactSpec read_impact(const Table& t, const Scenario& s) {
   check_keys(t, kImpactKeys);
-  ImpactDef im;
+  ImpactSpec im;
   im.where = table_location(t);
   im.vehicle_1 = req_vehicle_ref(t, "vehicle_1", s);
   if (auto ot = opt_table(t, "object", "[impact.object]")) {

@@ -22,17 +22,17 @@ double friction_value(const Table& t, std::string_view key) {
 
 }  // namespace
 
-RoadDef read_road(const Table& t) {
+RoadSpec read_road(const Table& t) {
   check_keys(t, kRoadKeys);
-  RoadDef r;
+  RoadSpec r;
   r.where = table_location(t);
   r.friction = friction_value(t, "friction");
-  read_each(t, "zones", "[[road.zones]]", kMaxRoadPolygons, kZoneKeys, r.zones, [&](const Table& zt, FrictionZoneDef& z) {
+  read_each(t, "zones", "[[road.zones]]", kMaxRoadPolygons, kZoneKeys, r.zones, [&](const Table& zt, FrictionZoneSpec& z) {
     z.name = req_text(zt, "name", "grass verge");
     z.friction = friction_value(zt, "friction");
     z.polygon_W_m = req_polygon(zt, "polygon");
   });
-  read_each(t, "obstacles", "[[road.obstacles]]", kMaxRoadPolygons, kObstacleKeys, r.obstacles, [&](const Table& ot, ObstacleDef& o) {
+  read_each(t, "obstacles", "[[road.obstacles]]", kMaxRoadPolygons, kObstacleKeys, r.obstacles, [&](const Table& ot, ObstacleSpec& o) {
     o.name = req_text(ot, "name", "utility pole");
     o.polygon_W_m = req_polygon(ot, "polygon");
   });

@@ -56,9 +56,9 @@ Scenario read_document(toml::table& doc, std::string_view text, const std::strin
     const Table& vt = vehicles[i];
     std::optional<SpecProvenance> spec =
         fill_from_spec(vt, *vehicle_nodes[i].as_table(), user_specs ? *user_specs : specs::nhtsa_table());
-    VehicleDef v = read_vehicle(vt);
+    VehicleSpec v = read_vehicle(vt);
     v.spec = std::move(spec);
-    if (const VehicleDef* other = find_vehicle(s, v.id)) {
+    if (const VehicleSpec* other = find_vehicle(s, v.id)) {
       fail(key_location(vt, "id"), "duplicate vehicle id " + quote(v.id) +
                                        ": already used by the vehicle at line " +
                                        std::to_string(other->where.line) + "; vehicle ids must be unique");
@@ -70,9 +70,9 @@ Scenario read_document(toml::table& doc, std::string_view text, const std::strin
   if (auto t = opt_table(root, "trajectory", "[trajectory]")) s.trajectory = read_trajectory(*t);
   if (auto t = opt_table(root, "evidence", "[evidence]")) read_evidence(*t, s);
   if (s.impact && s.impact->object && !s.impact->object->obstacle.empty()) {
-    FixedObjectDef& o = *s.impact->object;
+    FixedObjectSpec& o = *s.impact->object;
     std::vector<std::string> names;
-    for (const auto& ob : s.road ? s.road->obstacles : std::vector<ObstacleDef>{}) {
+    for (const auto& ob : s.road ? s.road->obstacles : std::vector<ObstacleSpec>{}) {
       if (ob.name == o.obstacle) o.polygon_W_m = ob.polygon_W_m;
       names.push_back(ob.name);
     }
@@ -164,8 +164,8 @@ std::map<std::string, WrittenValue> written_values(const Scenario& s) {
   return out;
 }
 
-const VehicleDef* find_vehicle(const Scenario& s, std::string_view id) {
-  for (const VehicleDef& v : s.vehicles) {
+const VehicleSpec* find_vehicle(const Scenario& s, std::string_view id) {
+  for (const VehicleSpec& v : s.vehicles) {
     if (v.id == id) return &v;
   }
   return nullptr;

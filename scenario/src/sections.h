@@ -29,12 +29,12 @@ constexpr double kMinOutputInterval_s = 1e-4;       // [trajectory] output_inter
 // `spec = "<id>"`: the entry's values enter the vehicle's own table `node` (the document's, so that
 // the file's values keep their lines) under the keys the file leaves out (vehicle_spec.h).
 std::optional<SpecProvenance> fill_from_spec(const Table& t, toml::table& node, const specs::SpecTable& table);
-VehicleDef read_vehicle(const Table& t);
+VehicleSpec read_vehicle(const Table& t);
 // The id of one of the scenario's vehicles, else an InputError that lists them.
 std::string req_vehicle_ref(const Table& t, std::string_view key, const Scenario& s);
 
 // impact.cpp: [impact] with [impact.object], [impact.motion_1], [impact.motion_2].
-ImpactDef read_impact(const Table& t, const Scenario& s);
+ImpactSpec read_impact(const Table& t, const Scenario& s);
 // A crush reference must name a crush profile of its own vehicle (once [evidence] is read).
 void check_crush_reference(const std::optional<CrushReference>& ref, const std::string& vehicle, const Scenario& s);
 
@@ -42,20 +42,20 @@ void check_crush_reference(const std::optional<CrushReference>& ref, const std::
 void read_evidence(const Table& t, Scenario& s);
 
 // road.cpp: [road] with [[road.zones]] and [[road.obstacles]].
-RoadDef read_road(const Table& t);
+RoadSpec read_road(const Table& t);
 
 // trajectory_settings.cpp: [trajectory].
 TrajectorySettings read_trajectory(const Table& t);
 
 // uncertainty.cpp: [uncertainty] with [[uncertainty.inputs]] and [uncertainty.corridor]; the
 // corridor's keys are also a corridor file's top level.
-UncertaintyDef read_uncertainty(const Table& t, const Scenario& s);
-CorridorDef read_corridor(const Table& t);
+UncertaintySpec read_uncertainty(const Table& t, const Scenario& s);
+CorridorSpec read_corridor(const Table& t);
 
 // cuts.cpp: [uncertainty.cuts].
-CutsScenarioDef read_cuts(const Table& t);
+CutsSpec read_cuts(const Table& t);
 
 // fit.cpp: [fit] with its parameters, targets and variants.
-FitDef read_fit(const Table& t, const Scenario& s);
+FitSpec read_fit(const Table& t, const Scenario& s);
 
 }  // namespace crashfit::scenario::detail

@@ -26,7 +26,7 @@ struct TargetInfo {
   std::string edr;
   int components = 1;
   Dimension dimension = Dimension::Angle;
-  const EdrDef* edr_def = nullptr;
+  const EdrSpec* edr_def = nullptr;
 };
 
 std::vector<std::string> split_dots(const std::string& s) {
@@ -50,11 +50,11 @@ TargetInfo read_target(const Table& t, const Scenario& s, std::string& text) {
     for (const char* k : {"impact.heading_2_in_1", "impact.restitution", "impact.centroid_1", "impact.centroid_2"}) {
       valid.push_back(k);
     }
-    for (const VehicleDef& v : s.vehicles) {
+    for (const VehicleSpec& v : s.vehicles) {
       if (v.id != s.impact->vehicle_1 && v.id != s.impact->vehicle_2) continue;
       valid.push_back("vehicles." + v.id + ".yaw_inertia");
       valid.push_back("vehicles." + v.id + ".mass");
-      for (const EdrDef& e : v.edrs) valid.push_back("vehicles." + v.id + ".edrs." + e.id + ".position");
+      for (const EdrSpec& e : v.edrs) valid.push_back("vehicles." + v.id + ".edrs." + e.id + ".position");
     }
   }
   if (!s.impact) {
@@ -91,10 +91,10 @@ TargetInfo read_target(const Table& t, const Scenario& s, std::string& text) {
     return info;
   }
   if (parts.size() < 3 || parts[0] != "vehicles") fail(where, unknown());
-  const VehicleDef* v = find_vehicle(s, parts[1]);
+  const VehicleSpec* v = find_vehicle(s, parts[1]);
   if (v == nullptr) {
     std::vector<std::string> ids;
-    for (const VehicleDef& x : s.vehicles) ids.push_back(x.id);
+    for (const VehicleSpec& x : s.vehicles) ids.push_back(x.id);
     std::string message = "target " + quote(text) + " names an unknown vehicle " + quote(parts[1]) +
                           ": expected the id of a [[vehicles]] entry, one of " + join_quoted(ids);
     const std::string suggestion = closest(parts[1], ids);
@@ -113,12 +113,12 @@ TargetInfo read_target(const Table& t, const Scenario& s, std::string& text) {
     return info;
   }
   if (parts.size() == 5 && parts[2] == "edrs" && parts[4] == "position") {
-    for (const EdrDef& e : v->edrs) {
+    for (const EdrSpec& e : v->edrs) {
       if (e.id == parts[3]) info.edr_def = &e;
     }
     if (info.edr_def == nullptr) {
       std::vector<std::string> ids;
-      for (const EdrDef& e : v->edrs) ids.push_back(e.id);
+      for (const EdrSpec& e : v->edrs) ids.push_back(e.id);
       std::string message = "target " + quote(text) + ": vehicle " + quote(v->id) + " has no EDR " + quote(parts[3]);
       message += ids.empty() ? std::string(" (it has no [[vehicles.edrs]])") : "; its EDRs are " + join_quoted(ids);
       const std::string suggestion = closest(parts[3], ids);
@@ -325,8 +325,8 @@ UncertainInput read_uncertain_input(const Table& t, const Scenario& s) {
 }
 
 // model = "custom": the four bounds of the corridor, each given.
-CorridorDef read_custom_corridor(const Table& t) {
-  CorridorDef c;
+CorridorSpec read_custom_corridor(const Table& t) {
+  CorridorSpec c;
   c.model = CorridorModel::Custom;
   const Quantity th = req_quantity(t, "threshold", Dimension::Speed);
   require_non_negative(th, "threshold");
@@ -349,9 +349,9 @@ CorridorDef read_custom_corridor(const Table& t) {
 
 }  // namespace
 
-CorridorDef read_corridor(const Table& t) {
+CorridorSpec read_corridor(const Table& t) {
   check_keys(t, kCorridorKeys);
-  CorridorDef c;
+  CorridorSpec c;
   const CorridorModel model = req_enum(t, "model", kCorridorModels);
   auto present = [&](std::string_view key) { return t.node->get(key) != nullptr; };
   const std::array<std::string_view, 4> params = {"threshold", "offset", "lower_percent", "upper_percent"};
@@ -383,10 +383,10 @@ CorridorDef read_corridor(const Table& t) {
   return c;
 }
 
-// [uncertainty.cuts] (scenario/cuts_def.h)
-UncertaintyDef read_uncertainty(const Table& t, const Scenario& s) {
+// [uncertainty.cuts] (scenario/cuts.h)
+UncertaintySpec read_uncertainty(const Table& t, const Scenario& s) {
   check_keys(t, kUncertaintyKeys);
-  UncertaintyDef u;
+  UncertaintySpec u;
   u.where = table_location(t);
   if (const toml::node* n = t.node->get("trials")) {
     const std::string limit = std::to_string(kMaxTrials);
@@ -429,8 +429,8 @@ using detail::read_input_file;
 // The paper's corridor ("Uncertainty Due to EDR Inaccuracy and the Δv Corridor"): Δv_Threshold =
 // 4.4 kph, Δv_Offset = 2.9 kph, the lower bound (1 − 10 %)·|Δv|, the upper bound (1 + 17 %)·|Δv| at
 // high Δv.
-CorridorDef paper_corridor() {
-  CorridorDef c;
+CorridorSpec paper_corridor() {
+  CorridorSpec c;
   c.model = CorridorModel::Paper;
   c.threshold_mps = units::to_si(4.4, "kph");
   c.offset_mps = units::to_si(2.9, "kph");
@@ -439,7 +439,7 @@ CorridorDef paper_corridor() {
   return c;
 }
 
-CorridorDef load_corridor_file(const std::filesystem::path& path) {
+CorridorSpec load_corridor_file(const std::filesystem::path& path) {
   const std::string file = path.string();
   const toml::table doc = parse_toml(read_input_file(path, "corridor file"), file);
   const Table root{&doc, "", "the corridor file (the keys of [uncertainty.corridor])", &file};

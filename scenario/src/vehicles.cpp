@@ -20,12 +20,12 @@ constexpr std::array<std::string_view, 20> kVehicleKeys = {
 constexpr std::array<std::string_view, 4> kWheelKeys = {"mode", "brake", "steer", "drag"};
 
 // One wheel: "free", "locked", "gone", or { mode = "...", brake = 0.3, steer = "5 deg", drag = 0.1 }.
-WheelDef read_wheel(const Table& wheels, std::string_view name) {
+WheelSpec read_wheel(const Table& wheels, std::string_view name) {
   const toml::node* n = wheels.node->get(name);
   if (n == nullptr) {
     fail_missing(wheels, name, "a wheel state: \"free\", \"locked\", \"gone\", or { mode = \"braked\", brake = 0.3 }");
   }
-  WheelDef w;
+  WheelSpec w;
   w.where = key_location(wheels, name);
   auto mode_of = [&](const std::string& m, const InputLocation& where) {
     if (const auto mode = parse_name(m, kWheelModes)) return *mode;
@@ -69,9 +69,9 @@ WheelDef read_wheel(const Table& wheels, std::string_view name) {
 }
 constexpr std::array<std::string_view, 6> kEdrKeys = {"id", "position", "axes", "mounting_yaw", "dv", "remark"};
 
-EdrDef read_edr(const Table& t) {
+EdrSpec read_edr(const Table& t) {
   check_keys(t, kEdrKeys);
-  EdrDef e;
+  EdrSpec e;
   e.where = table_location(t);
   e.id = req_id(t, "id", "A");
   e.r_BA_m = req_vec2(t, "position", Dimension::Length);
@@ -106,7 +106,7 @@ EdrDef read_edr(const Table& t) {
 }
 
 // Mass, axle weights and the CG position, which constrain each other.
-void read_mass_and_cg(const Table& t, VehicleDef& v, const Quantity& wheelbase) {
+void read_mass_and_cg(const Table& t, VehicleSpec& v, const Quantity& wheelbase) {
   const auto weight = opt_positive_quantity(t, "weight", Dimension::Force, "weight");
   const auto mass = opt_positive_quantity(t, "mass", Dimension::Mass, "mass");
   if (weight && mass) {
@@ -182,9 +182,9 @@ std::optional<SpecProvenance> fill_from_spec(const Table& t, toml::table& node, 
   return std::move(fill.provenance);
 }
 
-VehicleDef read_vehicle(const Table& t) {
+VehicleSpec read_vehicle(const Table& t) {
   check_keys(t, kVehicleKeys);
-  VehicleDef v;
+  VehicleSpec v;
   v.where = table_location(t);
   v.id = req_id(t, "id", "chevy");
   v.name = req_text(t, "name", "1998 Chevrolet Malibu LS");
@@ -257,8 +257,8 @@ VehicleDef read_vehicle(const Table& t) {
   }
 
   for (const Table& et : array_of_tables(t, "edrs", "[[vehicles.edrs]]", kMaxEdrsPerVehicle)) {
-    EdrDef e = read_edr(et);
-    for (const EdrDef& other : v.edrs) {
+    EdrSpec e = read_edr(et);
+    for (const EdrSpec& other : v.edrs) {
       if (other.id == e.id) {
         fail(key_location(et, "id"), "duplicate EDR id " + quote(e.id) + " in vehicle " + quote(v.id) +
                                          ": already used at line " + std::to_string(other.where.line) +
@@ -269,7 +269,7 @@ VehicleDef read_vehicle(const Table& t) {
   }
   if (auto wt = opt_table(t, "wheels", "[vehicles.wheels]")) {
     check_keys(*wt, kWheelNames);
-    std::array<WheelDef, 4> wheels;
+    std::array<WheelSpec, 4> wheels;
     for (std::size_t i = 0; i < 4; ++i) wheels[i] = read_wheel(*wt, kWheelNames[i]);
     v.wheels = wheels;
   }
@@ -280,7 +280,7 @@ std::string req_vehicle_ref(const Table& t, std::string_view key, const Scenario
   const std::string id = req_string(t, key, s.vehicles.front().id);
   if (find_vehicle(s, id) != nullptr) return id;
   std::vector<std::string> ids;
-  for (const VehicleDef& v : s.vehicles) ids.push_back(v.id);
+  for (const VehicleSpec& v : s.vehicles) ids.push_back(v.id);
   std::string message = "unknown vehicle " + quote(id) +
                         ": expected the id of a [[vehicles]] entry, one of " + join_quoted(ids);
   const std::string suggestion = closest(id, ids);

@@ -150,7 +150,7 @@ EventResult simulate_event(const scenario::Scenario& s, const EventDef& def) {
   const int count = vehicle_count(out.impact);
   const BodyState* pre[] = {&out.impact.input.state_1, &out.impact.input.state_2};
   const BodyImpact* post[] = {&out.impact.result.body_1, &out.impact.result.body_2};
-  const scenario::VehicleDef* vehicles[] = {out.impact.vehicle_1, out.impact.vehicle_2};
+  const scenario::VehicleSpec* vehicles[] = {out.impact.vehicle_1, out.impact.vehicle_2};
   for (int k = 0; k < count; ++k) {
     VehicleRun run;
     run.vehicle = vehicles[k];
@@ -178,7 +178,7 @@ EventResult simulate_event(const scenario::Scenario& s, const EventDef& def) {
         bodies.obstacles.emplace_back(ob.name, vehicle::polygon_outline(ob.polygon_W_m, ob.where));
       }
     }
-    if (const scenario::FixedObjectDef* obj = out.impact.object) {
+    if (const scenario::FixedObjectSpec* obj = out.impact.object) {
       bodies.impact_object = static_cast<int>(bodies.obstacles.size());
       bodies.obstacles.emplace_back(obj->name, vehicle::polygon_outline(contact_polygon_W(*obj, out.impact.input.state_1.r_W_m), obj->where));
     }

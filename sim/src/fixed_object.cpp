@@ -19,7 +19,7 @@ Vec2 outward_normal(const Vec2& a, const Vec2& b) {
   return Vec2(e.y(), -e.x()) / e.norm();
 }
 
-std::vector<Vec2> pole_polygon(const scenario::FixedObjectDef& o) {
+std::vector<Vec2> pole_polygon(const scenario::FixedObjectSpec& o) {
   std::vector<Vec2> c;
   const double R = 0.5 * o.diameter_m;
   // Increasing angle from +x towards +y: the vehicle winding.
@@ -47,7 +47,7 @@ void finish(ObjectContact& c) {
 }
 
 // The wall's unit normal on the side of the point r_W (the vehicle's CG).
-Vec2 wall_normal(const scenario::FixedObjectDef& o, const Vec2& r_W) {
+Vec2 wall_normal(const scenario::FixedObjectSpec& o, const Vec2& r_W) {
   const Vec2 d = (o.b_W_m - o.a_W_m).normalized();
   Vec2 n(-d.y(), d.x());
   if (n.dot(r_W - o.a_W_m) < 0.0) n = -n;
@@ -89,7 +89,7 @@ std::vector<Vec2> clip_half_plane(const std::vector<Vec2>& polygon, const Vec2& 
 }
 
 ObjectContact object_contact(const vehicle::Outline& outline, const Vec2& r_W, double heading_rad,
-                             const scenario::FixedObjectDef& o) {
+                             const scenario::FixedObjectSpec& o) {
   const std::vector<Vec2> P = vehicle::place(outline, r_W, heading_rad);
   ObjectContact c;
   switch (o.kind) {
@@ -149,7 +149,7 @@ ObjectContact object_contact(const vehicle::Outline& outline, const Vec2& r_W, d
   return c;
 }
 
-std::vector<Vec2> object_polygon_W(const scenario::FixedObjectDef& o, const Vec2& vehicle_r_W, double reach_m,
+std::vector<Vec2> object_polygon_W(const scenario::FixedObjectSpec& o, const Vec2& vehicle_r_W, double reach_m,
                                    double depth_m) {
   switch (o.kind) {
     case scenario::FixedObjectKind::Wall: {
@@ -167,7 +167,7 @@ std::vector<Vec2> object_polygon_W(const scenario::FixedObjectDef& o, const Vec2
   return {};
 }
 
-std::vector<Vec2> contact_polygon_W(const scenario::FixedObjectDef& o, const Vec2& vehicle_r_W) {
+std::vector<Vec2> contact_polygon_W(const scenario::FixedObjectSpec& o, const Vec2& vehicle_r_W) {
   switch (o.kind) {
     case scenario::FixedObjectKind::Wall: return object_polygon_W(o, vehicle_r_W, 50.0, 1.0);
     case scenario::FixedObjectKind::Pole: {

@@ -14,13 +14,13 @@ namespace crashfit::sim {
 
 namespace {
 
-using scenario::VehicleDef;
+using scenario::VehicleSpec;
 
-InputLocation key(const scenario::Scenario& s, const scenario::ImpactDef& imp, const std::string& k) {
+InputLocation key(const scenario::Scenario& s, const scenario::ImpactSpec& imp, const std::string& k) {
   return {s.file, imp.where.line, "impact." + k};
 }
 
-BodyState state_of(const scenario::MotionDef& m, const Vec2& r_W) {
+BodyState state_of(const scenario::MotionSpec& m, const Vec2& r_W) {
   BodyState st;
   st.r_W_m = r_W;
   st.heading_rad = m.heading_rad;
@@ -30,8 +30,8 @@ BodyState state_of(const scenario::MotionDef& m, const Vec2& r_W) {
 }
 
 // The impulse model's choices from [impact], the same for two vehicles and for an object.
-ImpactDef impulse_def_of(const scenario::ImpactDef& imp) {
-  ImpactDef d = impact_defaults();
+ImpactSpec impulse_def_of(const scenario::ImpactSpec& imp) {
+  ImpactSpec d = impact_defaults();
   d.restitution = imp.restitution;
   d.model = *imp.model;
   if (*imp.model == ImpactModel::GivenRatio) d.impulse_ratio = *imp.impulse_ratio;
@@ -39,7 +39,7 @@ ImpactDef impulse_def_of(const scenario::ImpactDef& imp) {
   return d;
 }
 
-void require_model(const scenario::Scenario& s, const scenario::ImpactDef& imp) {
+void require_model(const scenario::Scenario& s, const scenario::ImpactSpec& imp) {
   if (!imp.model) {
     throw InputError(key(s, imp, "model"),
                      "missing key: `crashfit impact` needs impact.model = \"full\", \"ratio\" or \"isotropic\"");
@@ -53,7 +53,7 @@ void require_model(const scenario::Scenario& s, const scenario::ImpactDef& imp) 
 
 // The impact of vehicle 1 with a fixed object: body 2 is a BodyType::FixedObstacle at rest.
 ImpactStage run_object_stage(const scenario::Scenario& s, const ImpactStageDef& sdef) {
-  const scenario::ImpactDef& imp = *s.impact;
+  const scenario::ImpactSpec& imp = *s.impact;
   ImpactStage out;
   out.vehicle_1 = scenario::find_vehicle(s, imp.vehicle_1);
   out.object = &*imp.object;
@@ -63,7 +63,7 @@ ImpactStage run_object_stage(const scenario::Scenario& s, const ImpactStageDef& 
                      "missing table: `crashfit impact` needs [impact.motion_1] (position, heading, speed or velocity, "
                      "yaw_rate) of " + imp.vehicle_1 + " as it hits " + out.object->name);
   }
-  const scenario::MotionDef& m1 = *imp.motion_1;
+  const scenario::MotionSpec& m1 = *imp.motion_1;
   const Vec2 r1_W = *m1.position_W_m;
   const units::DisplaySystem shown = s.display;
   auto length = [&](double m) { return units::format_quantity(m, units::Dimension::Length, shown); };
@@ -155,7 +155,7 @@ ImpactStage run_impact_stage(const scenario::Scenario& s, const ImpactStageDef& 
   if (!s.impact) {
     throw InputError({s.file, 0, "impact"}, "the impact model needs an [impact] section");
   }
-  const scenario::ImpactDef& imp = *s.impact;
+  const scenario::ImpactSpec& imp = *s.impact;
   assert(imp.centroids_resolved && "run vehicle::resolve_impulse_centroids first");
   if (imp.object) return run_object_stage(s, sdef);
   ImpactStage out;
@@ -172,8 +172,8 @@ ImpactStage run_impact_stage(const scenario::Scenario& s, const ImpactStageDef& 
 
   // Pre-impact state: vehicle 1 placed by its motion, the impact point from its centroid, and
   // vehicle 2 placed by its motion or so that its centroid meets that point.
-  const scenario::MotionDef& m1 = *imp.motion_1;
-  const scenario::MotionDef& m2 = *imp.motion_2;
+  const scenario::MotionSpec& m1 = *imp.motion_1;
+  const scenario::MotionSpec& m2 = *imp.motion_2;
   const Vec2 r1_W = *m1.position_W_m;
   const Vec2 p_W = geom::point_to_W(imp.r_1P_m, r1_W, m1.heading_rad);
   Vec2 r2_W;

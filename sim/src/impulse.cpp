@@ -29,7 +29,7 @@ using geom::finite;
 // rounding: for e = 1 the exact loss is 0 and the computed one is a few ulp of P·v_rel,i.
 constexpr double kEnergyGainTolerance = 1e-9;
 
-bool inputs_finite(const ImpactInput& in, const ImpactDef& def) {
+bool inputs_finite(const ImpactInput& in, const ImpactSpec& def) {
   const auto state_finite = [](const BodyState& s) {
     return finite(s.r_W_m) && finite(s.heading_rad) && finite(s.v_W_mps) && finite(s.yaw_rate_radps);
   };
@@ -42,7 +42,7 @@ bool inputs_finite(const ImpactInput& in, const ImpactDef& def) {
          finite(def.singular_K_rcond) && (def.model != ImpactModel::GivenRatio || finite(def.impulse_ratio));
 }
 
-bool inputs_valid(const ImpactInput& in, const ImpactDef& def) {
+bool inputs_valid(const ImpactInput& in, const ImpactSpec& def) {
   const auto vehicle_valid = [](const BodyParams& b) { return b.mass_kg > 0.0 && b.yaw_inertia_kgm2 > 0.0; };
   if (in.body_1.type != BodyType::Vehicle || !vehicle_valid(in.body_1)) return false;
   if (in.body_2.type == BodyType::Vehicle && !vehicle_valid(in.body_2)) return false;
@@ -100,7 +100,7 @@ BodyImpact body_outcome(const Vec2& J_W, const Vec2& r_P_W, double inv_mass, dou
 
 }  // namespace
 
-ImpactDef impact_defaults() { return ImpactDef{}; }
+ImpactSpec impact_defaults() { return ImpactSpec{}; }
 
 const char* status_name(ImpactStatus s) {
   switch (s) {
@@ -116,7 +116,7 @@ const char* status_name(ImpactStatus s) {
   return "unknown";
 }
 
-ImpactResult solve_impact(const ImpactInput& in, const ImpactDef& def) {
+ImpactResult solve_impact(const ImpactInput& in, const ImpactSpec& def) {
   if (!inputs_finite(in, def)) return refuse(ImpactStatus::NonFiniteInput);
   if (!inputs_valid(in, def)) return refuse(ImpactStatus::InvalidInput);
 

@@ -9,7 +9,7 @@
 namespace crashfit::sim {
 namespace {
 
-tire::WheelParams wheel_params(const scenario::WheelDef& w) {
+tire::WheelParams wheel_params(const scenario::WheelSpec& w) {
   tire::WheelParams out;
   out.mode = w.mode;
   out.brake_fraction = w.brake_fraction;
@@ -20,7 +20,7 @@ tire::WheelParams wheel_params(const scenario::WheelDef& w) {
 
 }  // namespace
 
-TrajectoryModel trajectory_model(const scenario::VehicleDef& vehicle, double yaw_inertia_kgm2,
+TrajectoryModel trajectory_model(const scenario::VehicleSpec& vehicle, double yaw_inertia_kgm2,
                                  const std::array<tire::WheelParams, vehicle::kWheelCount>& wheel_params,
                                  const Road& road, const TrajectoryDef& def, const tire::TireDef& tire) {
   if (!(yaw_inertia_kgm2 > 0.0) || !std::isfinite(yaw_inertia_kgm2)) {
@@ -35,7 +35,7 @@ TrajectoryModel trajectory_model(const scenario::VehicleDef& vehicle, double yaw
           .def = def};
 }
 
-TrajectoryModel trajectory_model_of(const scenario::Scenario& s, const scenario::VehicleDef& v) {
+TrajectoryModel trajectory_model_of(const scenario::Scenario& s, const scenario::VehicleSpec& v) {
   if (!s.road) {
     throw InputError({s.file, 0, "road"}, "the trajectory to rest needs a [road] section with the tire-road "
                                           "friction, e.g. friction = 0.75");

@@ -10,15 +10,15 @@ namespace crashfit::test {
 
 // A free parameter: its kind, vehicle and wheel (-1 for none), initial value and bounds (SI), at
 // `where` in the file; no crush profile named, a uniform prior.
-inline scenario::FitParameterDef fit_parameter(scenario::FitParameterKind kind, const std::string& vehicle, double initial,
+inline scenario::FitParameterSpec fit_parameter(scenario::FitParameterKind kind, const std::string& vehicle, double initial,
                                                double lower, double upper, int wheel = -1, const InputLocation& where = {}) {
   return {.kind = kind, .vehicle = vehicle, .wheel = wheel, .crush = "", .initial = initial, .lower = lower, .upper = upper,
           .prior = {}, .where = where};
 }
 
 // The impact point of `vehicle` at the centroid of its crush profile `crush`, within `tolerance_m`.
-inline scenario::FitTargetDef impact_point_target(const std::string& vehicle, const std::string& crush, double tolerance_m) {
-  scenario::FitTargetDef t;
+inline scenario::FitTargetSpec impact_point_target(const std::string& vehicle, const std::string& crush, double tolerance_m) {
+  scenario::FitTargetSpec t;
   t.kind = scenario::FitTargetKind::ImpactPoint;
   t.vehicle = vehicle;
   t.crush = crush;  // the point: CrushPoint::Centroid, the in-class default

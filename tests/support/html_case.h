@@ -80,7 +80,7 @@ inline std::unique_ptr<Case> run_case(scenario::Scenario s, std::uint64_t mc_tri
   if (mc_trials > 0) {
     uncertainty::McConfig cfg;
     cfg.trials = mc_trials;
-    cfg.corridors = {scenario::CorridorDef{}, scenario::paper_corridor()};
+    cfg.corridors = {scenario::CorridorSpec{}, scenario::paper_corridor()};
     k->c.monte_carlo = uncertainty::run_monte_carlo(k->s, cfg);
   }
   return k;

@@ -53,7 +53,7 @@ inline void record(const char* name, double measured, double tolerance) {
 
 struct Case {
   ImpactInput in;
-  ImpactDef def;
+  ImpactSpec def;
 };
 
 inline double uniform(std::mt19937_64& rng, double lo, double hi) {
@@ -149,8 +149,8 @@ inline ImpactInput iptm_input() {
 }
 
 // The defaults with the IPTM test's restitution 0.15.
-inline ImpactDef full_def() {
-  ImpactDef def = impact_defaults();
+inline ImpactSpec full_def() {
+  ImpactSpec def = impact_defaults();
   def.restitution = 0.15;
   return def;
 }

@@ -24,7 +24,7 @@ struct IptmImpact {
   IptmImpact& operator=(const IptmImpact&) = delete;
 
   // EDR `id` of the Chevy (vehicle 1).
-  const scenario::EdrDef& edr(const std::string& id) const {
+  const scenario::EdrSpec& edr(const std::string& id) const {
     for (const auto& e : stage.vehicle_1->edrs)
       if (e.id == id) return e;
     throw std::runtime_error("no EDR " + id);

@@ -11,7 +11,7 @@ inline uncertainty::McConfig two_corridor_study(std::uint64_t trials) {
   uncertainty::McConfig c;
   c.trials = trials;
   c.threads = 2;
-  c.corridors = {scenario::CorridorDef{}, scenario::paper_corridor()};
+  c.corridors = {scenario::CorridorSpec{}, scenario::paper_corridor()};
   return c;
 }
 

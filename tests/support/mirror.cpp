@@ -26,8 +26,8 @@ Side mirror_side(Side side) {
 
 Scenario mirrored(const Scenario& s) {
   Scenario m = s;
-  for (VehicleDef& v : m.vehicles) {
-    for (EdrDef& e : v.edrs) {
+  for (VehicleSpec& v : m.vehicles) {
+    for (EdrSpec& e : v.edrs) {
       e.r_BA_m = flip_y(e.r_BA_m);
       // In module axes the reading's y flips and the mounting yaw changes sign; the rotated
       // vehicle-axes reading is then the mirror image of the original one.
@@ -40,10 +40,10 @@ Scenario mirrored(const Scenario& s) {
     }
     // Left and right wheels trade places; a steer angle changes sign.
     if (v.wheels) {
-      std::array<WheelDef, 4>& w = *v.wheels;
+      std::array<WheelSpec, 4>& w = *v.wheels;
       std::swap(w[0], w[1]);
       std::swap(w[2], w[3]);
-      for (WheelDef& wheel : w) wheel.steer_rad = -wheel.steer_rad;
+      for (WheelSpec& wheel : w) wheel.steer_rad = -wheel.steer_rad;
     }
   }
   if (m.road) {
@@ -62,7 +62,7 @@ Scenario mirrored(const Scenario& s) {
     // A given impulse ratio P_t/P_n changes sign with the tangent t = n turned +90°.
     if (m.impact->impulse_ratio) m.impact->impulse_ratio = -*m.impact->impulse_ratio;
     if (m.impact->object) {
-      FixedObjectDef& o = *m.impact->object;
+      FixedObjectSpec& o = *m.impact->object;
       o.a_W_m = flip_y(o.a_W_m);
       o.b_W_m = flip_y(o.b_W_m);
       o.center_W_m = flip_y(o.center_W_m);
@@ -70,7 +70,7 @@ Scenario mirrored(const Scenario& s) {
     }
     for (auto* motion : {&m.impact->motion_1, &m.impact->motion_2}) {
       if (!*motion) continue;
-      MotionDef& mo = **motion;
+      MotionSpec& mo = **motion;
       if (mo.position_W_m) mo.position_W_m = flip_y(*mo.position_W_m);
       mo.heading_rad = -mo.heading_rad;
       mo.v_W_mps = flip_y(mo.v_W_mps);

@@ -35,7 +35,7 @@ InputError missing(const scenario::CrushProfileEvidence& p, const std::string& w
 
 }  // namespace
 
-CrushGeometry crush_geometry(const scenario::CrushProfileEvidence& p, const scenario::VehicleDef& v) {
+CrushGeometry crush_geometry(const scenario::CrushProfileEvidence& p, const scenario::VehicleSpec& v) {
   assert(p.depths_m.size() >= 2 && p.length_m > 0);
   const std::size_t n = p.depths_m.size();
   const double h = p.length_m / static_cast<double>(n - 1);
@@ -80,10 +80,10 @@ Eigen::Vector2d crush_point(const CrushGeometry& g, scenario::CrushPoint point) 
 
 void resolve_impulse_centroids(scenario::Scenario& s) {
   if (!s.impact || s.impact->centroids_resolved) return;
-  scenario::ImpactDef& imp = *s.impact;
+  scenario::ImpactSpec& imp = *s.impact;
   auto resolve = [&](const std::optional<scenario::CrushReference>& ref, const std::string& vehicle_id, Eigen::Vector2d& r_P) {
     if (!ref) return;
-    const scenario::VehicleDef* v = scenario::find_vehicle(s, vehicle_id);
+    const scenario::VehicleSpec* v = scenario::find_vehicle(s, vehicle_id);
     for (const auto& c : s.evidence.crush_profiles) {
       if (c.vehicle != vehicle_id || c.label != ref->label) continue;
       const CrushGeometry g = crush_geometry(c, *v);

@@ -6,7 +6,7 @@ double macinnis_yaw_inertia(double mass_kg, double length_m, double wheelbase_m)
   return 0.1478 * mass_kg * length_m * wheelbase_m;
 }
 
-YawInertia yaw_inertia(const scenario::VehicleDef& v) {
+YawInertia yaw_inertia(const scenario::VehicleSpec& v) {
   if (v.yaw_inertia_kgm2) return {*v.yaw_inertia_kgm2, InertiaSource::Given};
   return {macinnis_yaw_inertia(v.mass_kg, v.length_m, v.wheelbase_m), InertiaSource::MacInnisEstimate};
 }

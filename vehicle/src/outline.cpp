@@ -99,13 +99,13 @@ std::optional<std::string> problem(const std::vector<Vec2>& v, bool allow_revers
   return std::nullopt;
 }
 
-InputError missing(const scenario::VehicleDef& v, const std::string& what) {
+InputError missing(const scenario::VehicleSpec& v, const std::string& what) {
   return InputError(v.where, "vehicle \"" + v.id + "\": " + what);
 }
 
 }  // namespace
 
-Outline rectangle_outline(const scenario::VehicleDef& v) {
+Outline rectangle_outline(const scenario::VehicleSpec& v) {
   if (!v.width_m) {
     throw missing(v, "no `width` given: the rectangular outline needs the vehicle's overall width");
   }
@@ -131,7 +131,7 @@ Outline polygon_outline(std::vector<Vec2> vertices_B_m, const InputLocation& whe
   return Outline{std::move(vertices_B_m)};
 }
 
-Outline vehicle_outline(const scenario::VehicleDef& v) {
+Outline vehicle_outline(const scenario::VehicleSpec& v) {
   if (!v.outline_B_m) return rectangle_outline(v);
   Outline o = polygon_outline(*v.outline_B_m, v.outline_where);
   // Counter-clockwise in the drawing's sense (the winding polygon_outline returns): the CG is

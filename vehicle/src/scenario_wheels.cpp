@@ -9,17 +9,17 @@ namespace {
 
 // The location of a key of the vehicle's table: the table's file and line (the key is missing, so
 // it has no line of its own) and the dotted key under the table.
-InputLocation key_of(const scenario::VehicleDef& v, const std::string& key) {
+InputLocation key_of(const scenario::VehicleSpec& v, const std::string& key) {
   return InputLocation{v.where.file, v.where.line, v.where.key.empty() ? key : v.where.key + "." + key};
 }
 
-InputError missing(const scenario::VehicleDef& v, const std::string& key, const std::string& why) {
+InputError missing(const scenario::VehicleSpec& v, const std::string& key, const std::string& why) {
   return InputError(key_of(v, key), "vehicle \"" + v.id + "\": no `" + key + "` given: " + why);
 }
 
 }  // namespace
 
-WheelLayout wheel_layout(const scenario::VehicleDef& v, LoadTransfer transfer) {
+WheelLayout wheel_layout(const scenario::VehicleSpec& v, LoadTransfer transfer) {
   if (!v.track_front_m) {
     throw missing(v, "track_front", "the wheel positions need the front track width");
   }

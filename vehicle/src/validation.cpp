@@ -22,7 +22,7 @@ using scenario::Side;
 // ---------------------------------------------------------------------------------------------
 // Vehicles
 
-void check_vehicle(const Messages& m, const VehicleDef& v, const ValidationDef& def, Scenario& s) {
+void check_vehicle(const Messages& m, const VehicleSpec& v, const ValidationDef& def, Scenario& s) {
   const std::string& path = v.where.key;
   const std::string L = m.ground_unit(path + ".length");
   if (v.length_m > def.max_length_m) {
@@ -110,7 +110,7 @@ void check_vehicle(const Messages& m, const VehicleDef& v, const ValidationDef& 
 }
 
 // An EDR or accelerometer position must lie on the vehicle.
-void check_on_body(const Messages& m, const VehicleDef& v, const Body& b, const Vec2& r_m, const std::string& what,
+void check_on_body(const Messages& m, const VehicleSpec& v, const Body& b, const Vec2& r_m, const std::string& what,
                    const std::string& key, int line, const ValidationDef& def) {
   const double out = outside_body(b, r_m);
   if (!(out > def.on_body_tolerance_m)) return;
@@ -131,7 +131,7 @@ struct CrushSide {
   std::string along_name, across_name;  // "length", "width" (for messages)
 };
 
-void check_crush(const Messages& m, const scenario::CrushProfileEvidence& p, const VehicleDef& v, const Body& b,
+void check_crush(const Messages& m, const scenario::CrushProfileEvidence& p, const VehicleSpec& v, const Body& b,
                  const ValidationDef& def, Scenario& out) {
   const std::string& path = p.where.key;
   const std::string side = std::string(scenario::side_name(p.side));
@@ -203,7 +203,7 @@ void check_crush(const Messages& m, const scenario::CrushProfileEvidence& p, con
 // ---------------------------------------------------------------------------------------------
 // Impulse centroids
 
-void check_centroid(const Messages& m, const Scenario& s, const VehicleDef& v, const Body& b, const Vec2& r_P,
+void check_centroid(const Messages& m, const Scenario& s, const VehicleSpec& v, const Body& b, const Vec2& r_P,
                     const std::string& key, const std::optional<scenario::CrushReference>& ref, const ValidationDef& def,
                     Scenario& out) {
   const InputLocation where = ref ? ref->where : m.at(key, s.impact->where.line);
@@ -285,7 +285,7 @@ ValidationDef validation_defaults() { return ValidationDef{}; }
 void validate_scenario(Scenario& s, const ValidationDef& def) {
   const Messages m{s, std::nullopt};
   std::vector<Body> bodies;
-  for (const VehicleDef& v : s.vehicles) {
+  for (const VehicleSpec& v : s.vehicles) {
     check_vehicle(m, v, def, s);
     bodies.push_back(body_of(v));
   }
@@ -308,7 +308,7 @@ void validate_scenario(Scenario& s, const ValidationDef& def) {
 
   resolve_impulse_centroids(s);
   if (!s.impact) return;
-  const scenario::ImpactDef& imp = *s.impact;
+  const scenario::ImpactSpec& imp = *s.impact;
   // With a fixed object centroid_1 may come from the outline's overlap with it (the impact stage).
   if (imp.centroid_1_given) {
     check_centroid(m, s, *scenario::find_vehicle(s, imp.vehicle_1), body(imp.vehicle_1), imp.r_1P_m, "impact.centroid_1",

@@ -21,7 +21,7 @@ std::string point_text(const Vec2& p, const std::string& unit) {
   return text + ")";
 }
 
-Body body_of(const VehicleDef& v) {
+Body body_of(const VehicleSpec& v) {
   Body b;
   if (v.front_bumper_to_cg_m) {
     b.front_m = *v.front_bumper_to_cg_m;

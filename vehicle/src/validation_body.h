@@ -15,7 +15,7 @@
 namespace crashfit::vehicle::checks {
 
 using scenario::Scenario;
-using scenario::VehicleDef;
+using scenario::VehicleSpec;
 using units::Dimension;
 
 // ---------------------------------------------------------------------------------------------
@@ -80,7 +80,7 @@ struct Body {
   bool polygon = false;
 };
 
-Body body_of(const VehicleDef& v);
+Body body_of(const VehicleSpec& v);
 
 // Signed distances of p from the outline's edge lines, positive inside (the winding of outline.h).
 double depth_in(const Outline& o, const Vec2& p);

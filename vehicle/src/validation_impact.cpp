@@ -19,7 +19,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // The fastest the file lets vehicle `k` (0 or 1) be before the impact at its contact point, m/s;
 // nullopt when nothing bounds it.
 std::optional<double> pre_speed_bound(const Scenario& s, int k) {
-  const scenario::ImpactDef& imp = *s.impact;
+  const scenario::ImpactSpec& imp = *s.impact;
   const std::string& id = k == 0 ? imp.vehicle_1 : imp.vehicle_2;
   if (imp.at_rest && *imp.at_rest == id) return 0.0;
   std::optional<double> u;
@@ -41,7 +41,7 @@ std::optional<double> pre_speed_bound(const Scenario& s, int k) {
 }  // namespace
 
 void check_at_rest(const Messages& m, const Scenario& s, Scenario& out) {
-  const scenario::ImpactDef& imp = *s.impact;
+  const scenario::ImpactSpec& imp = *s.impact;
   if (!imp.at_rest) return;
   // Appendix 1 is resolved once: a vehicle at rest decides, and a departure direction is not read.
   const std::pair<std::string, bool> departures[] = {{"impact.departure_1", imp.departure_1_rad.has_value()},
@@ -89,7 +89,7 @@ void check_at_rest(const Messages& m, const Scenario& s, Scenario& out) {
 }
 
 void check_rests(const Messages& m, const Scenario& s, const ValidationDef& def, Scenario& out) {
-  const scenario::ImpactDef& imp = *s.impact;
+  const scenario::ImpactSpec& imp = *s.impact;
   // The impact pose of each vehicle, as the impact stage places it (sim/impact_stage.h).
   std::array<std::optional<Vec2>, 2> r_W;
   std::array<std::optional<double>, 2> heading;
@@ -102,8 +102,8 @@ void check_rests(const Messages& m, const Scenario& s, const ValidationDef& def,
                                           : Vec2(*r_W[0] + geom::to_W(*heading[0], imp.r_1P_m) - geom::to_W(*heading[1], imp.r_2P_m));
     }
   }
-  const VehicleDef* v1 = scenario::find_vehicle(s, imp.vehicle_1);
-  const VehicleDef* v2 = scenario::find_vehicle(s, imp.vehicle_2);
+  const VehicleSpec* v1 = scenario::find_vehicle(s, imp.vehicle_1);
+  const VehicleSpec* v2 = scenario::find_vehicle(s, imp.vehicle_2);
   const auto u1 = pre_speed_bound(s, 0), u2 = pre_speed_bound(s, 1);
   double e_max = imp.restitution;
   if (s.fit) {
@@ -197,9 +197,9 @@ void check_rests(const Messages& m, const Scenario& s, const ValidationDef& def,
 // is convex), rotated into vehicle axes for offsets along the module's axes.
 void check_uncertain_positions(const Messages& m, const Scenario& s, const ValidationDef& def, Scenario& out) {
   if (!s.uncertainty) return;
-  const scenario::ImpactDef& imp = *s.impact;
+  const scenario::ImpactSpec& imp = *s.impact;
   for (const auto& u : s.uncertainty->inputs) {
-    const VehicleDef* v = nullptr;
+    const VehicleSpec* v = nullptr;
     Vec2 r = Vec2::Zero();
     double yaw = 0;
     std::string what;

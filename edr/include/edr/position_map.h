@@ -40,7 +40,7 @@ struct MapInput {
   // The corridor's threshold, offset and upper fraction (Figures 19-20); read only when
   // degradation != None. Physical data of the EDR model, no default: scenario::paper_corridor()
   // gives the paper's 4.4 kph, 2.9 kph and 17 %.
-  scenario::CorridorDef corridor;
+  scenario::CorridorSpec corridor;
 };
 
 // The reading an EDR that follows the corridor's upper bound records for a true component v
@@ -48,13 +48,13 @@ struct MapInput {
 // the breakpoint where the upper bound's pieces meet, |v| = (1 + upper)·offset/upper
 // (19.96 kph for the paper's corridor); sign(v)·|v|/(1 + upper) beyond. It is the inverse of
 // the upper bound max(threshold, |d| + offset, (1 + upper)·|d|) wherever that has one.
-double upper_corridor_reading(double true_mps, const scenario::CorridorDef& c);
+double upper_corridor_reading(double true_mps, const scenario::CorridorSpec& c);
 
 // The correction added back to a reading d (Figure 30): the inverse of upper_corridor_reading
 // for a non-zero reading, sign(d)·(|d| + offset) up to |d| = offset/upper and (1 + upper)·d
 // beyond; a zero reading has no sign and becomes +offset, as the paper's Figure 30 takes it
 // ("the correction applied in this region takes 0 kph -> 2.9 kph").
-double corrected_reading(double reading_mps, const scenario::CorridorDef& c);
+double corrected_reading(double reading_mps, const scenario::CorridorSpec& c);
 
 // Map options (not physical data).
 struct PositionMapDef {
@@ -130,7 +130,7 @@ PositionMap position_map(const MapInput& c, const MapGrid& grid, const PositionM
 // the CG of the vehicle. The paper's Figure 27 uses the local one, (1.04, −6.30) mph, and Figures
 // 29-30 the global one, (1.31, −6.14) mph.
 struct MapTruth {
-  const scenario::VehicleDef* vehicle = nullptr;
+  const scenario::VehicleSpec* vehicle = nullptr;
   const scenario::AccelerometerEvidence* accelerometer = nullptr;
   Vec2 r_P_m = Vec2::Zero();  // the vehicle's impulse centroid ([impact])
   double k_sq_m2 = 0.0;       // yaw inertia (vehicle::yaw_inertia) over mass
@@ -169,6 +169,6 @@ inline constexpr double kPdofSweepDvMph = 5.0;
 std::vector<MapFigure> paper_figures(const scenario::Scenario& s, const MapTruth& truth, const PositionMapDef& def);
 
 // The corridor paper_figures uses.
-scenario::CorridorDef map_corridor(const scenario::Scenario& s);
+scenario::CorridorSpec map_corridor(const scenario::Scenario& s);
 
 }  // namespace crashfit::edr

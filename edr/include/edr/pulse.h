@@ -5,7 +5,7 @@
 // correction of eqs. 49-50) and in the instantaneous limit (eq. 55) (Scurlock, Rich & Poe).
 //
 // Frames (CONVENTIONS.md): the sensor measures in its module axes M, whose x axis is yawed by the
-// mounting yaw μ from the vehicle's x (scenario::EdrDef::mounting_yaw_rad): a_B = Rot(μ)·a_M.
+// mounting yaw μ from the vehicle's x (scenario::EdrSpec::mounting_yaw_rad): a_B = Rot(μ)·a_M.
 // The "earth frame" of a pulse is the vehicle frame at the start of the record (heading ψ = 0
 // there), so a Δv in it is what the paper calls "global" (Table 4) and what the closed-form
 // correction (eqs. 81-82) estimates. ω × r = ω·(−r_y, r_x).

@@ -13,9 +13,9 @@
 namespace crashfit::edr {
 
 struct EdrCorrection {
-  const scenario::VehicleDef* vehicle = nullptr;  // carries the EDR ("vehicle 1" of the equations)
-  const scenario::VehicleDef* other = nullptr;    // the other vehicle of the impact
-  const scenario::EdrDef* edr = nullptr;
+  const scenario::VehicleSpec* vehicle = nullptr;  // carries the EDR ("vehicle 1" of the equations)
+  const scenario::VehicleSpec* other = nullptr;    // the other vehicle of the impact
+  const scenario::EdrSpec* edr = nullptr;
   CorrectionInput input;
   CorrectionResult result;
   // The closing speed (closing_speed with the scenario's ClosingKnowledge): along the closing
@@ -30,7 +30,7 @@ struct EdrCorrection {
 
 // The R0 geometry of one EDR-carrying vehicle, with the Δv its R0 point was computed from.
 struct VehicleR0 {
-  const scenario::VehicleDef* vehicle = nullptr;
+  const scenario::VehicleSpec* vehicle = nullptr;
   R0Line line;
   std::optional<Vec2> point_m;
   std::string point_basis;  // e.g. "accelerometer cg-global" or "EDR A"
@@ -60,7 +60,7 @@ enum class AtRest { Unknown, Vehicle1, Vehicle2 };
 // The scenario's best values. Throws InputError, as correct_scenario does, when there is no
 // [impact] or it names an unknown vehicle. Precondition: the centroids are resolved.
 ImpactInputs impact_inputs(const scenario::Scenario& s);
-AtRest at_rest_role(const scenario::ImpactDef& imp);
+AtRest at_rest_role(const scenario::ImpactSpec& imp);
 
 // The CorrectionInput for one EDR at r_A with reading dv_A (vehicle axes): the EDR's vehicle is
 // "vehicle 1" of the equations, so an EDR on impact.vehicle_2 swaps the two bodies and the
@@ -77,8 +77,8 @@ inline CorrectionInput edr_correction_input(const ImpactInputs& imp, bool on_veh
   return in;
 }
 // The same with the scenario's best values for EDR `e` of vehicle `v` (which must be in the impact).
-CorrectionInput edr_correction_input(const scenario::Scenario& s, const scenario::VehicleDef& v,
-                                     const scenario::EdrDef& e);
+CorrectionInput edr_correction_input(const scenario::Scenario& s, const scenario::VehicleSpec& v,
+                                     const scenario::EdrSpec& e);
 
 // Appendix 1/2: with one vehicle at rest the closing velocity lies along the mover's heading (no
 // sideslip at impact). The unit vector, in the EDR vehicle's frame; nullopt when at_rest is
@@ -99,7 +99,7 @@ struct ClosingKnowledge {
   std::optional<double> departure_2_rad;
   bool known() const { return at_rest != AtRest::Unknown || departure_1_rad || departure_2_rad; }
 };
-ClosingKnowledge closing_knowledge(const scenario::ImpactDef& imp);
+ClosingKnowledge closing_knowledge(const scenario::ImpactSpec& imp);
 
 // Appendix 1's pre-impact speeds of impact.vehicle_1 and impact.vehicle_2, along their headings,
 // from the correction `k` of an EDR on vehicle 1 (on_vehicle_1) or vehicle 2; at_rest first, then

@@ -32,7 +32,7 @@ enum class FitBoundQuantity {
   PathLength,   // CG path length from impact to rest, m
 };
 
-struct FitTargetDef {
+struct FitTargetSpec {
   FitTargetKind kind = FitTargetKind::Rest;
   std::string vehicle;  // every kind: the vehicle the target is about
   // Rest: each component the evidence documents needs its tolerance: position (distance of the

@@ -14,7 +14,7 @@ namespace crashfit::scenario {
 
 using geom::Vec2;
 
-struct MotionDef {
+struct MotionSpec {
   std::optional<Vec2> position_W_m;  // CG; may be left out for vehicle 2, which is then placed so
                                      // that its impulse centroid coincides with vehicle 1's
   double heading_rad = 0.0;          // ψ, from X towards Y
@@ -41,7 +41,7 @@ enum class FixedObjectKind {
 // A fixed object of an impact ([impact.object]): infinite mass and yaw inertia, at rest, never
 // moving (sim/impulse.h BodyType::FixedObstacle). Earth frame W; only the fields of its kind are
 // read.
-struct FixedObjectDef {
+struct FixedObjectSpec {
   std::string name;  // e.g. "rigid barrier"; used in the reports
   FixedObjectKind kind = FixedObjectKind::Wall;
   Vec2 a_W_m = Vec2::Zero();       // Wall: two distinct points of the face line
@@ -55,13 +55,13 @@ struct FixedObjectDef {
 
 // The impact: what the paper's closed-form correction needs (eqs. 61-105) and, optionally, what the
 // impulse-momentum model needs (pre-impact motion, normal, model).
-struct ImpactDef {
+struct ImpactSpec {
   std::string vehicle_1;  // ids of the two vehicles
   std::string vehicle_2;  // "" when the impact is with a fixed object (`object`)
   // The fixed object the vehicle hits in place of vehicle_2 ([impact.object]); nullopt for an
   // impact of two vehicles. With an object there is no vehicle_2, centroid_2, heading_2_in_1,
   // motion_2, at_rest or departure: the paper's EDR correction (two vehicles) does not apply.
-  std::optional<FixedObjectDef> object;
+  std::optional<FixedObjectSpec> object;
   // With an object, centroid_1 may be left out: the impact stage then takes the impact point from
   // the overlap of vehicle 1's outline with the object (sim/fixed_object.h) and r_1P_m stays 0 here.
   bool centroid_1_given = true;
@@ -90,8 +90,8 @@ struct ImpactDef {
   std::optional<double> friction_cap;     // inter-vehicle friction μ; +inf for `friction = "none"`
   std::optional<double> normal_in_1_rad;  // direction of the normal impulse on vehicle 1, in
                                           // vehicle 1's frame; nullopt: from the outlines' contact
-  std::optional<MotionDef> motion_1;
-  std::optional<MotionDef> motion_2;
+  std::optional<MotionSpec> motion_1;
+  std::optional<MotionSpec> motion_2;
   InputLocation where;
 };
 

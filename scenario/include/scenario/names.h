@@ -11,7 +11,7 @@
 
 #include "scenario/choices.h"
 #include "scenario/evidence.h"
-#include "scenario/fit_def.h"
+#include "scenario/fit.h"
 #include "scenario/impact.h"
 #include "scenario/uncertainty.h"
 

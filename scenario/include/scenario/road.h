@@ -12,7 +12,7 @@ namespace crashfit::scenario {
 using geom::Vec2;
 
 // A region of the road with its own friction (grass, gravel), a polygon in the earth frame.
-struct FrictionZoneDef {
+struct FrictionZoneSpec {
   std::string name;
   double friction = 0.0;              // tire-road μ inside the zone
   std::vector<Vec2> polygon_W_m;      // >= 3 vertices, earth frame
@@ -20,16 +20,16 @@ struct FrictionZoneDef {
 };
 
 // A fixed obstacle (a wall, a pole), a polygon in the earth frame.
-struct ObstacleDef {
+struct ObstacleSpec {
   std::string name;
   std::vector<Vec2> polygon_W_m;
   InputLocation where;
 };
 
-struct RoadDef {
+struct RoadSpec {
   double friction = 0.0;  // tire-road μ outside every zone
-  std::vector<FrictionZoneDef> zones;  // a later zone wins where zones overlap
-  std::vector<ObstacleDef> obstacles;
+  std::vector<FrictionZoneSpec> zones;  // a later zone wins where zones overlap
+  std::vector<ObstacleSpec> obstacles;
   InputLocation where;
 };
 

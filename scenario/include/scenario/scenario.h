@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "scenario/choices.h"
-#include "scenario/cuts_def.h"
+#include "scenario/cuts.h"
 #include "scenario/evidence.h"
-#include "scenario/fit_def.h"
+#include "scenario/fit.h"
 #include "scenario/impact.h"
 #include "scenario/road.h"
 #include "scenario/trajectory_settings.h"
@@ -44,13 +44,13 @@ struct Scenario {
   std::string description;  // free text from [scenario], may be empty
   units::DisplaySystem display = units::DisplaySystem::US;
   std::uint64_t seed = 0;
-  std::vector<VehicleDef> vehicles;
-  std::optional<ImpactDef> impact;
-  std::optional<RoadDef> road;
+  std::vector<VehicleSpec> vehicles;
+  std::optional<ImpactSpec> impact;
+  std::optional<RoadSpec> road;
   TrajectorySettings trajectory;
   Evidence evidence;
-  std::optional<UncertaintyDef> uncertainty;
-  std::optional<FitDef> fit;
+  std::optional<UncertaintySpec> uncertainty;
+  std::optional<FitSpec> fit;
   std::vector<InputWarning> warnings;  // filled by vehicle::validate_scenario
 };
 
@@ -75,6 +75,6 @@ struct WrittenValue {
 std::map<std::string, WrittenValue> written_values(const Scenario& s);
 
 // The vehicle with this id, or nullptr.
-const VehicleDef* find_vehicle(const Scenario& s, std::string_view id);
+const VehicleSpec* find_vehicle(const Scenario& s, std::string_view id);
 
 }  // namespace crashfit::scenario

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "scenario/choices.h"
-#include "scenario/cuts_def.h"
+#include "scenario/cuts.h"
 #include "units/input_error.h"
 
 namespace crashfit::scenario {
@@ -60,7 +60,7 @@ enum class CorridorComponents {
   Both,          // every component of the reading
   Longitudinal,  // only the module's own x component (the paper's Figure 31 variant)
 };
-struct CorridorDef {
+struct CorridorSpec {
   CorridorModel model = CorridorModel::None;
   // Upper bound max(threshold, |Δv| + offset, (1 + upper)·|Δv|), lower bound (1 − lower)·|Δv|,
   // both with the reading's sign (uncertainty/corridor.h). Filled for Paper and Custom.
@@ -73,23 +73,23 @@ struct CorridorDef {
 };
 
 // The paper's corridor: threshold 4.4 kph, offset 2.9 kph, lower bound −10 %, upper bound +17 %.
-CorridorDef paper_corridor();
+CorridorSpec paper_corridor();
 
 // The largest number of trials a scenario (or the command line) may ask for, sharded or not:
 // about 6 minutes of one core per EDR and corridor at 3e6 trials/s, and small enough that the
 // shard arithmetic K·T/N (K <= N <= T) is exact in 64 bits.
 inline constexpr std::uint64_t kMaxTrials = 1'000'000'000;
 
-struct UncertaintyDef {
+struct UncertaintySpec {
   std::optional<std::uint64_t> trials;   // 1..kMaxTrials; nullopt: the Monte Carlo's default
   std::vector<UncertainInput> inputs;    // [[uncertainty.inputs]], distinct targets
-  std::optional<CorridorDef> corridor;   // [uncertainty.corridor]
-  std::optional<CutsScenarioDef> cuts;   // [uncertainty.cuts] (scenario/cuts_def.h)
+  std::optional<CorridorSpec> corridor;   // [uncertainty.corridor]
+  std::optional<CutsSpec> cuts;   // [uncertainty.cuts] (scenario/cuts.h)
   InputLocation where;
 };
 
 // A corridor file for `crashfit mc --corridor FILE`: the keys of [uncertainty.corridor] at the top
 // level of a TOML file. Throws InputError.
-CorridorDef load_corridor_file(const std::filesystem::path& path);
+CorridorSpec load_corridor_file(const std::filesystem::path& path);
 
 }  // namespace crashfit::scenario

@@ -16,7 +16,7 @@ namespace crashfit::scenario {
 
 using geom::Vec2;
 
-struct EdrDef {
+struct EdrSpec {
   std::string id;
   std::string remark;          // free text, may be empty
   Vec2 r_BA_m = Vec2::Zero();  // EDR (accelerometer) position A, vehicle frame, from the CG
@@ -32,7 +32,7 @@ struct EdrDef {
 };
 
 // What one wheel does after the impact (the trajectory to rest reads it).
-struct WheelDef {
+struct WheelSpec {
   WheelMode mode = WheelMode::FreeRolling;
   double brake_fraction = 0.0;  // Braked: 0 < b <= 1 of the available friction
   double steer_rad = 0.0;       // a fixed steer angle (damaged wheel), from x towards y
@@ -55,7 +55,7 @@ struct SpecProvenance {
   InputLocation where;                  // the `spec` key
 };
 
-struct VehicleDef {
+struct VehicleSpec {
   std::string id;            // unique within the scenario; used to refer to the vehicle elsewhere
   std::string name;          // e.g. "1998 Chevrolet Malibu LS"
   double mass_kg = 0.0;      // from `mass`, or from `weight` through standard gravity
@@ -76,10 +76,10 @@ struct VehicleDef {
   // Yaw inertia about the CG. nullopt when the file says `yaw_inertia = "estimate"`; the vehicle
   // module then estimates it (MacInnis et al., SAE 970951) and says that it did.
   std::optional<double> yaw_inertia_kgm2;
-  std::vector<EdrDef> edrs;
+  std::vector<EdrSpec> edrs;
   // The four wheels after the impact ([vehicles.wheels]); nullopt when the file does not say,
   // which the trajectory stage refuses rather than guess.
-  std::optional<std::array<WheelDef, 4>> wheels;
+  std::optional<std::array<WheelSpec, 4>> wheels;
   // The body's outline as a convex polygon, vehicle frame B (from the CG), from `outline`; nullopt:
   // the rectangle of length and width with the front bumper at front_bumper_to_cg
   // (vehicle::vehicle_outline checks the polygon and that it holds the CG).

@@ -15,7 +15,7 @@ namespace crashfit::sim {
 
 // One vehicle's trajectory from its post-impact state, and the evidence of its rest.
 struct VehicleRun {
-  const scenario::VehicleDef* vehicle = nullptr;
+  const scenario::VehicleSpec* vehicle = nullptr;
   TrajectoryModel model;
   TrajectoryResult trajectory;
   const scenario::RestEvidence* rest_evidence = nullptr;  // the first documented rest, if any

@@ -1,6 +1,6 @@
 #pragma once
 // Contact geometry of a vehicle outline (vehicle/outline.h) placed in the earth frame W with a
-// fixed object of an impact ([impact.object], scenario::FixedObjectDef): a rigid wall (an infinite
+// fixed object of an impact ([impact.object], scenario::FixedObjectSpec): a rigid wall (an infinite
 // line), a pole (a circle) or a convex polygon. It gives what sim/contact.h gives for two
 // vehicles: whether the bodies touch, the gap or penetration depth, the contact normal (from the
 // object into the vehicle: the direction of the normal impulse on the vehicle, sim/impulse.h) and
@@ -47,12 +47,12 @@ struct ObjectContact {
 // the object's table) when the object is not usable: a wall whose line passes through the CG, or a
 // polygon object that is not a valid convex outline (vehicle::polygon_outline).
 ObjectContact object_contact(const vehicle::Outline& outline, const Vec2& r_W, double heading_rad,
-                             const scenario::FixedObjectDef& object);
+                             const scenario::FixedObjectSpec& object);
 
 // The object's outline in W for drawing and for contacts during the trajectories: the polygon; a
 // pole's kPoleSides-gon; for a wall, a rectangle `depth_m` deep behind its face, extended `reach_m`
 // beyond each of its two points. In the vehicle winding (vehicle/outline.h).
-std::vector<Vec2> object_polygon_W(const scenario::FixedObjectDef& object, const Vec2& vehicle_r_W, double reach_m,
+std::vector<Vec2> object_polygon_W(const scenario::FixedObjectSpec& object, const Vec2& vehicle_r_W, double reach_m,
                                    double depth_m);
 
 // The object as a convex polygon for the contacts of the trajectory after the impact (sim/event.h),
@@ -60,7 +60,7 @@ std::vector<Vec2> object_polygon_W(const scenario::FixedObjectDef& object, const
 // the regular octagon about its circle (its faces at the radius R, its corners at R/cos 22.5°, up
 // to 8 % of R outside the circle); a wall as a rectangle 1 m deep behind its face reaching 50 m
 // beyond each of its two points. In the vehicle winding.
-std::vector<Vec2> contact_polygon_W(const scenario::FixedObjectDef& object, const Vec2& vehicle_r_W);
+std::vector<Vec2> contact_polygon_W(const scenario::FixedObjectSpec& object, const Vec2& vehicle_r_W);
 
 // Area centroid of a simple polygon (shoelace formula); its vertex mean when the area is below
 // 1e-12 m² (a segment or a point). nullopt for no vertices.

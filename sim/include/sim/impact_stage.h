@@ -12,11 +12,11 @@
 namespace crashfit::sim {
 
 struct ImpactStage {
-  const scenario::VehicleDef* vehicle_1 = nullptr;
-  const scenario::VehicleDef* vehicle_2 = nullptr;  // nullptr for an impact with a fixed object
-  // The fixed object of the impact (scenario ImpactDef::object); body 2 of the input is then a
+  const scenario::VehicleSpec* vehicle_1 = nullptr;
+  const scenario::VehicleSpec* vehicle_2 = nullptr;  // nullptr for an impact with a fixed object
+  // The fixed object of the impact (scenario ImpactSpec::object); body 2 of the input is then a
   // BodyType::FixedObstacle at rest, and inertia_2 stays default.
-  const scenario::FixedObjectDef* object = nullptr;
+  const scenario::FixedObjectSpec* object = nullptr;
   // With an object: vehicle 1's impulse centroid in its frame B, as used (the file's centroid_1,
   // or the area centroid of the outline's overlap with the object), and where it came from.
   Vec2 r_1P_m = Vec2::Zero();
@@ -26,7 +26,7 @@ struct ImpactStage {
   vehicle::YawInertia inertia_1;
   vehicle::YawInertia inertia_2;
   ImpactInput input;
-  ImpactDef def;
+  ImpactSpec def;
   ImpactResult result;
   std::string normal_source;  // "impact.normal" or how the outlines gave it
   // When motion_2.position is given: the distance between the impact point placed from each

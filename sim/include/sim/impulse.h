@@ -89,7 +89,7 @@ struct ImpactInput {
 using scenario::ImpactModel;
 
 // Model parameters (not physical data of the bodies).
-struct ImpactDef {
+struct ImpactSpec {
   ImpactModel model = ImpactModel::FullImpact;
   double restitution = kUnset;    // e (models 1a, 1b) or ε (isotropic), in [0, 1]
   double impulse_ratio = kUnset;  // μ = P_t/P_n, signed (GivenRatio only; ignored otherwise)
@@ -114,8 +114,8 @@ struct ImpactDef {
 //   energy_share_1 = 0.5 (dimensionless): equal crush stiffness of the two bodies;
 //   singular_K_rcond = 1e-12 (dimensionless): with cond K above ~4e12 fewer than ~4 significant
 //     digits of the impulse survive double-precision rounding.
-// They are the in-class values: ImpactDef{} equals impact_defaults() (the unset fields are NaN).
-ImpactDef impact_defaults();
+// They are the in-class values: ImpactSpec{} equals impact_defaults() (the unset fields are NaN).
+ImpactSpec impact_defaults();
 
 enum class ImpactStatus {
   Ok,
@@ -124,7 +124,7 @@ enum class ImpactStatus {
                    // a fixed obstacle that moves
   NotClosing,      // v_rel·n >= 0: the bodies are not approaching at P
   TensileImpulse,  // the model's normal impulse is P_n <= 0 (no compressive solution)
-  SingularK,       // K too ill-conditioned to invert (ImpactDef::singular_K_rcond)
+  SingularK,       // K too ill-conditioned to invert (ImpactSpec::singular_K_rcond)
   EnergyGain,      // the impulse would create kinetic energy: a given ratio μ of the wrong sign
                    // or size, or kinematic restitution with a large e (see ImpactModel)
   Overflow,        // a result was not finite (only reachable with absurd magnitudes)
@@ -186,6 +186,6 @@ struct ImpactResult {
 };
 
 // One impact. See the file comment for signs; see ImpactModel for the physics of each model.
-ImpactResult solve_impact(const ImpactInput& in, const ImpactDef& def);
+ImpactResult solve_impact(const ImpactInput& in, const ImpactSpec& def);
 
 }  // namespace crashfit::sim

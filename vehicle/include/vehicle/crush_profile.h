@@ -20,7 +20,7 @@ struct CrushGeometry {
 // vehicle lacks the dimension the side needs: the width for a side, the front-bumper position for
 // an end.
 CrushGeometry crush_geometry(const scenario::CrushProfileEvidence& profile,
-                             const scenario::VehicleDef& vehicle);
+                             const scenario::VehicleSpec& vehicle);
 
 // The point of g that `point` names.
 Eigen::Vector2d crush_point(const CrushGeometry& g, scenario::CrushPoint point);

@@ -31,7 +31,7 @@ inline constexpr double kMacInnisRelativeSd = 0.0786;
 double macinnis_yaw_inertia(double mass_kg, double length_m, double wheelbase_m);
 
 // The vehicle's yaw inertia and where it came from.
-YawInertia yaw_inertia(const scenario::VehicleDef& v);
+YawInertia yaw_inertia(const scenario::VehicleSpec& v);
 
 // "given" or "estimated (MacInnis et al., SAE 970951: I = 0.1478·m·OL·WB)".
 std::string_view describe(InertiaSource source);

@@ -40,7 +40,7 @@ struct Outline {
 // at y = ±width/2. Throws InputError (at v.where, naming the vehicle and the key) when `width` or
 // the front-bumper position (`front_overhang` or `front_bumper_to_cg`) is missing, or when the
 // numbers do not make a body around the CG (length <= 0, width <= 0, FBtoCG outside (0, length)).
-Outline rectangle_outline(const scenario::VehicleDef& v);
+Outline rectangle_outline(const scenario::VehicleSpec& v);
 
 // A given convex polygon, vertices in B from the CG. Either winding is accepted; the result is in
 // the winding above (a clockwise-from-below list is reversed). Throws InputError at `where` unless
@@ -53,7 +53,7 @@ Outline polygon_outline(std::vector<Vec2> vertices_B_m, const InputLocation& whe
 // scenario gives one, else rectangle_outline(v). A given polygon must also hold the CG strictly
 // inside: the vehicle frame's origin is the CG, and a body that does not contain its own centre of
 // mass is a typing error (InputError naming the vehicle and the key).
-Outline vehicle_outline(const scenario::VehicleDef& v);
+Outline vehicle_outline(const scenario::VehicleSpec& v);
 
 // Whether an outline satisfies everything polygon_outline checks, in the winding above. For
 // outlines not built by the two functions above (sim/contact.h refuses invalid ones).

@@ -9,6 +9,6 @@ namespace crashfit::vehicle {
 // The layout of a scenario vehicle. Throws InputError at the vehicle's table, naming the vehicle
 // and the key, when `track_front` or `track_rear` is missing, when `transfer` is QuasiStatic and
 // `cg_height` is missing, or when the CG does not lie between the axles (a outside (0, WB)).
-WheelLayout wheel_layout(const scenario::VehicleDef& v, LoadTransfer transfer);
+WheelLayout wheel_layout(const scenario::VehicleSpec& v, LoadTransfer transfer);
 
 }  // namespace crashfit::vehicle

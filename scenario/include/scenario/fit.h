@@ -41,7 +41,7 @@ enum class FitParameterKind {
 // (truncated to the bounds) or a triangular (on the bounds, with its mode), as [uncertainty] does.
 using FitPriorKind = DistributionKind;  // scenario/choices.h
 
-struct FitPriorDef {
+struct FitPriorSpec {
   FitPriorKind kind = FitPriorKind::Uniform;
   double mean = geom::kUnset;  // Normal, SI
   double sd = geom::kUnset;    // Normal, SI, > 0
@@ -52,7 +52,7 @@ struct FitPriorDef {
 // The wheel index of a Brake or Steer parameter that sets both front wheels (wheel = "front").
 inline constexpr int kFitFrontWheels = 4;
 
-struct FitParameterDef {
+struct FitParameterSpec {
   FitParameterKind kind = FitParameterKind::Speed;
   std::string vehicle;  // Speed, Heading, Brake, Steer: a vehicle of the impact
   // Brake, Steer: index into kWheelNames (front_left .. rear_right), or kFitFrontWheels for both
@@ -65,7 +65,7 @@ struct FitParameterDef {
   double initial = geom::kUnset;  // SI
   double lower = geom::kUnset;
   double upper = geom::kUnset;
-  FitPriorDef prior;  // prior, prior_mean, prior_sd, prior_mode, prior_source
+  FitPriorSpec prior;  // prior, prior_mean, prior_sd, prior_mode, prior_source
   InputLocation where;
 };
 
@@ -86,15 +86,15 @@ enum class FitProfileMode { Reoptimize, Fixed, None };
 // A named variant of the fit ([fit.variants.NAME]): the base configuration with more free
 // parameters and/or more targets, e.g. a target from laboratory instruments that a real case lacks.
 // `crashfit fit --variant NAME` runs it; optimizer::fit_configuration() merges it.
-struct FitVariantDef {
+struct FitVariantSpec {
   std::string name;
   std::string description;  // what the variant adds and why, for the reports
-  std::vector<FitParameterDef> parameters;
-  std::vector<FitTargetDef> targets;
+  std::vector<FitParameterSpec> parameters;
+  std::vector<FitTargetSpec> targets;
   InputLocation where;  // the [fit.variants.NAME] table
 };
 
-struct FitDef {
+struct FitSpec {
   std::string description;  // optional: what evidence the configuration uses, for the reports
   // Empty for the [fit] section as written; the name of the variant merged into it by
   // optimizer::fit_configuration().
@@ -107,9 +107,9 @@ struct FitDef {
   std::optional<int> multistart;        // MLSL: starting points per iteration
   std::optional<FitProfileMode> profile;
   std::optional<int> profile_evaluations;  // budget of each profile's local re-optimisation
-  std::vector<FitParameterDef> parameters;
-  std::vector<FitTargetDef> targets;
-  std::vector<FitVariantDef> variants;
+  std::vector<FitParameterSpec> parameters;
+  std::vector<FitTargetSpec> targets;
+  std::vector<FitVariantSpec> variants;
   InputLocation where;  // the [fit] table
 };
 

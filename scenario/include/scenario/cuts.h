@@ -18,7 +18,7 @@ namespace crashfit::scenario {
 // The most samples one cuts study may ask for (each is a trajectory to rest, about a millisecond).
 inline constexpr std::uint64_t kMaxCutSamples = 10'000'000;
 
-struct CutsScenarioDef {
+struct CutsSpec {
   std::optional<std::uint64_t> samples;  // 1..kMaxCutSamples; nullopt: cuts_defaults().samples
   // |Δv1| of impact.vehicle_1 at its CG, uniform in [lo, hi], m/s (0 <= lo < hi).
   std::array<double, 2> dv1_mps{0.0, 0.0};
