@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets up the machine, builds, and runs every test: the normal build, then the whole suite again
 # under AddressSanitizer + UndefinedBehaviorSanitizer, then the case report in headless chromium,
-# then each fuzz target for 30 s, then each benchmark briefly.
+# then each fuzz target for 20 s, then each benchmark briefly.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -77,14 +77,17 @@ cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWith
 cmake --build build-fuzz -j"$(nproc)" --target "${fuzz_targets[@]}"
 mkdir -p build-fuzz/findings
 # One target per core at a time (libFuzzer runs one thread); each prints its tail when it ends.
+# 20 s per target, two at a time: in CI the fuzzing is a regression check from the committed
+# corpus; search longer by hand, e.g. build-fuzz/fuzz/<target> -max_total_time=600 fuzz/corpus/<name>.
+fuzz_seconds=20
 fuzz_one() {
   local t=$1 name=${1%_fuzz} scratch dict=() rc=0
   scratch=$(mktemp -d)
   [ -f "fuzz/$name.dict" ] && dict=(-dict="fuzz/$name.dict")
-  "build-fuzz/fuzz/$t" -max_total_time=30 -rss_limit_mb=2048 -timeout=10 "${dict[@]}" -print_final_stats=1 \
+  "build-fuzz/fuzz/$t" -max_total_time=$fuzz_seconds -rss_limit_mb=2048 -timeout=10 "${dict[@]}" -print_final_stats=1 \
     -artifact_prefix="build-fuzz/findings/$name-" "$scratch" "fuzz/corpus/$name" >"build-fuzz/$name.log" 2>&1 || rc=$?
   rm -rf "$scratch"
-  echo "fuzz: $t for 30 s (exit $rc)" >&2
+  echo "fuzz: $t for $fuzz_seconds s (exit $rc)" >&2
   tail -n 40 "build-fuzz/$name.log"
   return "$rc"
 }
