@@ -8,6 +8,7 @@ foreach(src IN LISTS bench_sources)
   string(REGEX MATCH "^[a-z0-9]+" module ${name})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE crashfit_${module} benchmark::benchmark_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/
   # The bundled scenarios, by absolute path (as the tests find them): __FILE__ is relative under a
   # compiler cache that rewrites paths (ccache's base_dir).
   target_compile_definitions(${name} PRIVATE CRASHFIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

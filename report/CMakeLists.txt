@@ -1,5 +1,5 @@
 # The case report's style sheet and script (report/assets/), compiled in by cmake/embed.cmake and
-# rewritten whenever the file changes (report/assets.h).
+# rewritten whenever the file changes (report/src/assets.h).
 set(report_assets)
 foreach(asset IN ITEMS css js)
   set(asset_cpp ${CMAKE_CURRENT_BINARY_DIR}/report_${asset}.cpp)
@@ -14,19 +14,17 @@ foreach(asset IN ITEMS css js)
     COMMENT "Compiling in report/assets/report.${asset}")
   list(APPEND report_assets ${asset_cpp})
 endforeach()
-add_library(crashfit_report correct_report.cpp impact_report.cpp simulate_report.cpp plan_view.cpp mc_report.cpp table.cpp
-            format.cpp provenance.cpp mc_json.cpp mc_histogram.cpp
-            html_parts.cpp html_summary.cpp html_plan.cpp html_stages.cpp html_studies.cpp html_provenance.cpp
-            assets.cpp svg.cpp ${report_assets}
-            html_report.cpp map_report.cpp pulse_report.cpp markup.cpp posterior_report.cpp)
-target_sources(crashfit_report PRIVATE vehicles_report.cpp)  # crashfit vehicles: report/vehicles_report.cpp
-target_sources(crashfit_report PRIVATE cuts_report.cpp)  # crashfit cuts, mc --cuts: report/cuts_report.cpp
-target_include_directories(crashfit_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(crashfit_report PUBLIC crashfit_sim crashfit_edr crashfit_uncertainty nlohmann_json::nlohmann_json)
-target_sources(crashfit_report PRIVATE fit_report.cpp)  # crashfit fit: report/fit_report.cpp
-target_link_libraries(crashfit_report PUBLIC crashfit_optimizer crashfit_inference)
+add_library(crashfit_report src/correct_report.cpp src/impact_report.cpp src/simulate_report.cpp src/plan_view.cpp src/mc_report.cpp src/table.cpp
+            src/format.cpp src/provenance.cpp src/mc_json.cpp src/mc_histogram.cpp
+            src/html_parts.cpp src/html_summary.cpp src/html_plan.cpp src/html_stages.cpp src/html_studies.cpp src/html_provenance.cpp
+            src/assets.cpp src/svg.cpp ${report_assets}
+            src/html_report.cpp src/map_report.cpp src/pulse_report.cpp src/markup.cpp src/posterior_report.cpp
+            src/vehicles_report.cpp src/cuts_report.cpp src/fit_report.cpp src/posterior_plots.cpp)
+target_include_directories(crashfit_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(crashfit_report PUBLIC crashfit_sim crashfit_edr crashfit_uncertainty crashfit_optimizer crashfit_inference
+                                             nlohmann_json::nlohmann_json)
 crashfit_precompile_headers(crashfit_report <nlohmann/json.hpp>)
-target_sources(crashfit_report PRIVATE posterior_plots.cpp)  # the posterior's corner and trace plots: report/posterior_plots.cpp
 # Under the sanitizers the text and picture formatting compiles at -O0, as the test programs do
 # (tests/CMakeLists.txt): at -O1 with ASan this library was a third of the sanitizer build's
 # compile time (134 of 440 processor-seconds of the libraries, measured 2026-12-22), and -O0
@@ -40,5 +38,5 @@ endif()
 set_target_properties(crashfit_report PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 # Sources whose file-local helpers share a name with another's (num: the SVG numbers at each
 # picture's own precision; percent) compile on their own.
-set_source_files_properties(map_report.cpp mc_histogram.cpp posterior_plots.cpp pulse_report.cpp cuts_report.cpp
+set_source_files_properties(src/map_report.cpp src/mc_histogram.cpp src/posterior_plots.cpp src/pulse_report.cpp src/cuts_report.cpp
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -6,6 +6,7 @@ add_custom_command(OUTPUT ${nhtsa_cpp}
           -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   DEPENDS ${PROJECT_SOURCE_DIR}/data/nhtsa-inertia.csv ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Compiling in data/nhtsa-inertia.csv")
-add_library(crashfit_specs spec_table.cpp ${nhtsa_cpp})
-target_include_directories(crashfit_specs PUBLIC ${PROJECT_SOURCE_DIR})
+add_library(crashfit_specs src/spec_table.cpp ${nhtsa_cpp})
+target_include_directories(crashfit_specs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(crashfit_specs PUBLIC crashfit_units)

@@ -14,6 +14,7 @@ file(MAKE_DIRECTORY ${test_tmp})
 # header, so that a test still builds only what it tests.
 add_library(crashfit_test_mirror STATIC support/mirror.cpp)
 target_link_libraries(crashfit_test_mirror PUBLIC crashfit_scenario)
+target_include_directories(crashfit_test_mirror PUBLIC ${PROJECT_SOURCE_DIR})  # tests/support/
 
 # Compile time (tools/test.sh builds the suite twice). A test program's own code (fixtures,
 # assertions) is compiled at -O1, or at -O0 under the sanitizers: it checks the libraries, which keep

@@ -1,5 +1,5 @@
 // The command line end to end, in-process: what a user types, what they see, and the exit code.
-// Here the dispatch of app/cli.cpp (bad flags, missing files, bad input with its line) and the
+// Here the dispatch of app/src/cli.cpp (bad flags, missing files, bad input with its line) and the
 // single-stage subcommands correct, impact and simulate; the other subcommands have their own
 // tests (app_<command>_command_test.cpp).
 #include <gtest/gtest.h>

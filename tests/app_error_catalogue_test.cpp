@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "app/cli.h"
-#include "app/version.h"
+#include "version.h"
 
 namespace crashfit::app {
 namespace app_error_catalogue_test {

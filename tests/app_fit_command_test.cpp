@@ -1,4 +1,4 @@
-// `crashfit fit` end to end, in-process (app/fit_command.cpp): the JSON and the pictures, a
+// `crashfit fit` end to end, in-process (app/src/fit_command.cpp): the JSON and the pictures, a
 // variant, a fit that misses its evidence (exit 1, also through `crashfit report`) and bad input.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// `crashfit mc` and `crashfit cuts` end to end, in-process (app/mc_command.cpp, app/cuts_command.cpp):
+// `crashfit mc` and `crashfit cuts` end to end, in-process (app/src/mc_command.cpp, app/src/cuts_command.cpp):
 // the cuts' bounds, the Monte Carlo narrowed by them, and the Monte Carlo weighted by the likelihood
 // of each trial's rest.
 #include <gtest/gtest.h>

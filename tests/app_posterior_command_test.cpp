@@ -1,4 +1,4 @@
-// `crashfit posterior` (app/posterior_command.cpp): the JSON keys of issue 15, shards that merge
+// `crashfit posterior` (app/src/posterior_command.cpp): the JSON keys of issue 15, shards that merge
 // into exactly the single run, the EDR's corrected Δv as evidence with the Monte Carlo's σ, priors
 // from the file, and bad input as exit 2 with the key named.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// `crashfit pulse` end to end, in-process (app/pulse_command.cpp): an EDR's crash pulse analysed,
+// `crashfit pulse` end to end, in-process (app/src/pulse_command.cpp): an EDR's crash pulse analysed,
 // a synthetic pulse written and analysed, and the sweep of the instantaneous correction's error.
 #include <gtest/gtest.h>
 

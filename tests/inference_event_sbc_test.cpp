@@ -1,11 +1,11 @@
-// Simulation-based calibration of the event's posterior (inference/event_sbc.h) on the full
+// Simulation-based calibration of the event's posterior (inference/src/event_sbc.h) on the full
 // simulator: the IPTM T-bone with the Buick's speed, the road friction and the impact point along
 // the Chevy's side unknown, its evidence the Chevy's rest (displacement and rotation) and the impact
 // point and a recorded pre-crash speed, each synthesised from a truth drawn from the prior, with the likelihood's noise. The
 // ranks of the truths must be uniform (χ², p > 0.01) and the 50 % and 90 % intervals must cover
 // within the binomial 99 % band. CRASHFIT_SBC_REPLICATIONS sets N (default 12); the
 // validation script runs it and docs/validation.md records the histogram.
-#include "inference/event_sbc.h"
+#include "event_sbc.h"
 
 #include <gtest/gtest.h>
 

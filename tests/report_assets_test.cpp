@@ -1,6 +1,6 @@
-// The case report's style sheet and script (report/assets.h) are the bytes of report/assets/ as
+// The case report's style sheet and script (report/src/assets.h) are the bytes of report/assets/ as
 // compiled in, and the script cannot end its <script> element early.
-#include "report/assets.h"
+#include "assets.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-// The pieces the case report's sections share (report/html_parts.cpp): an HTML table escapes its
+// The pieces the case report's sections share (report/src/html_parts.cpp): an HTML table escapes its
 // text and marks its number columns, an SVG made scalable gets the viewBox of its own size (and one
 // that has a viewBox is left alone), and the events shown are the fitted one first.
-#include "report/html_parts.h"
+#include "html_parts.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-// The plan view and playback of the case report (report/html_plan.cpp): the plan view and the
+// The plan view and playback of the case report (report/src/html_plan.cpp): the plan view and the
 // playback data agree with the simulation they show (positions, units, the continuity of the pose
 // through the impact), and the labels are drawn last.
-#include "report/html_parts.h"
+#include "html_parts.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/markup.h"
+#include "markup.h"
 #include "report/table.h"
 #include "tests/support/fixed_object.h"
 #include "tests/support/html_case.h"

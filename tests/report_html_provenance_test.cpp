@@ -1,6 +1,6 @@
-// The provenance of the case report (report/html_provenance.cpp): the file's hash, the seed, the
+// The provenance of the case report (report/src/html_provenance.cpp): the file's hash, the seed, the
 // version and the command that reproduces the page.
-#include "report/html_parts.h"
+#include "html_parts.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/markup.h"
+#include "markup.h"
 #include "report/table.h"
 #include "tests/support/fixed_object.h"
 #include "tests/support/html_case.h"

@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/markup.h"
+#include "markup.h"
 #include "report/table.h"
 #include "tests/support/fixed_object.h"
 #include "tests/support/html_case.h"

@@ -1,6 +1,6 @@
-// The stages' tables of the case report (report/html_stages.cpp): the EDR correction, the impact and
+// The stages' tables of the case report (report/src/html_stages.cpp): the EDR correction, the impact and
 // the rest poses, with the stages' numbers in display units.
-#include "report/html_parts.h"
+#include "html_parts.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/markup.h"
+#include "markup.h"
 #include "report/table.h"
 #include "tests/support/fixed_object.h"
 #include "tests/support/html_case.h"

@@ -1,7 +1,7 @@
-// The studies' sections of the case report (report/html_studies.cpp): the Monte Carlo with its
+// The studies' sections of the case report (report/src/html_studies.cpp): the Monte Carlo with its
 // histograms, the fit (and the summary's reconstruction from it), the position maps; a fit that is
 // inconsistent or failed is shown as such.
-#include "report/html_parts.h"
+#include "html_parts.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/markup.h"
+#include "markup.h"
 #include "report/table.h"
 #include "tests/support/fixed_object.h"
 #include "tests/support/html_case.h"

@@ -1,13 +1,13 @@
-// The summary of the case report (report/html_summary.cpp): without a [fit] it says the event is
+// The summary of the case report (report/src/html_summary.cpp): without a [fit] it says the event is
 // the file's own motion, and it lists every vehicle with its weight in display units and the
 // evidence with its sources.
-#include "report/html_parts.h"
+#include "html_parts.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "report/markup.h"
+#include "markup.h"
 #include "tests/support/html_case.h"
 
 namespace crashfit::report::html {

@@ -1,6 +1,6 @@
 // The markup escape: every character with a meaning in XML or HTML becomes its entity, the rest
 // passes unchanged (a scenario's names reach SVG and HTML through it).
-#include "report/markup.h"
+#include "markup.h"
 
 #include <gtest/gtest.h>
 

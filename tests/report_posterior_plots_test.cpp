@@ -1,4 +1,4 @@
-// The posterior's pictures (report/posterior_plots.h), checked by what a reader must find in them:
+// The posterior's pictures (report/src/posterior_plots.h), checked by what a reader must find in them:
 //   - every picture is well-formed XML with one <svg> root (a small tag checker, itself tested);
 //   - a corner plot of d quantities has d(d+1)/2 panels, d marginals and d(d−1)/2 pairs;
 //   - a marginal's 2.5/50/97.5 % lines sit where its own x axis's ticks put the quantiles
@@ -8,7 +8,7 @@
 //   - labels are XML-escaped; no "nan" or "inf" appears for any edge case (a constant column, one
 //     draw, non-finite values, all values non-finite, no axes, one axis, no runs);
 //   - the same input gives the same text.
-#include "report/posterior_plots.h"
+#include "posterior_plots.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-// The JSON outputs' provenance header (report/provenance.h): the version and the scenario's name and
+// The JSON outputs' provenance header (report/src/provenance.h): the version and the scenario's name and
 // file, and its SHA-256 where given, and nothing else.
-#include "report/provenance.h"
+#include "provenance.h"
 
 #include <gtest/gtest.h>
 

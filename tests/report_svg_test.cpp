@@ -1,6 +1,6 @@
-// The pictures' opening (report/svg.h): the root element with the size, the font and the viewBox
+// The pictures' opening (report/src/svg.h): the root element with the size, the font and the viewBox
 // as given, and the white background.
-#include "report/svg.h"
+#include "svg.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // [fit] (scenario/src/fit.cpp): parameters with their bounds and priors, targets with their
 // tolerances in the unit their kind implies, the algorithm settings and the variants, read in SI;
-// each mistake refused at its key. (Which combinations make a fit: optimizer/fit_problem.cpp.)
+// each mistake refused at its key. (Which combinations make a fit: optimizer/src/fit_problem.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -42,7 +42,7 @@ else
 fi
 
 # The sanitizer build at -O1 with line tables only (-g1): with ASan, -O2 -g compiles about 2.7
-# times slower (57 s against 21 s for app/report_command.cpp) and the suite still runs in under a
+# times slower (57 s against 21 s for app/src/report_command.cpp) and the suite still runs in under a
 # minute at -O1; -g1 keeps file:line in the sanitizers' stack traces.
 stage "the sanitizer build (ASan + UBSan) and the test suite under it"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \

@@ -6,7 +6,7 @@
 // says so.
 //
 // This is the umbrella of the schema: one header per section (vehicles.h, impact.h, evidence.h,
-// road.h, trajectory_settings.h, uncertainty.h with cuts_def.h, fit_def.h with fit_targets.h), the
+// road.h, trajectory_settings.h, uncertainty.h with cuts.h, fit.h with fit_targets.h), the
 // whole scenario and its loader here.
 #include <cstdint>
 #include <filesystem>
