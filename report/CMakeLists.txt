@@ -19,7 +19,7 @@ add_library(crashfit_report src/correct_report.cpp src/impact_report.cpp src/sim
             src/html_parts.cpp src/html_summary.cpp src/html_plan.cpp src/html_stages.cpp src/html_studies.cpp src/html_provenance.cpp
             src/assets.cpp src/svg.cpp ${report_assets}
             src/html_report.cpp src/map_report.cpp src/pulse_report.cpp src/markup.cpp src/posterior_report.cpp
-            src/vehicles_report.cpp src/cuts_report.cpp src/fit_report.cpp src/posterior_plots.cpp)
+            src/vehicles_report.cpp src/cuts_report.cpp src/fit_report.cpp src/posterior_plots.cpp src/case_run.cpp)
 target_include_directories(crashfit_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(crashfit_report PUBLIC crashfit_sim crashfit_edr crashfit_uncertainty crashfit_optimizer crashfit_inference

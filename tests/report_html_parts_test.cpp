@@ -38,7 +38,7 @@ TEST(HtmlParts, ScalableGivesTheViewBoxOfItsSize) {
 }
 
 TEST(HtmlParts, WithoutAFitTheFilesMotionIsTheOnlyEvent) {
-  const auto k = test::run_case(scenario::load_scenario_file(test::kScenario));
+  const auto k = test::case_of(scenario::load_scenario_file(test::kScenario));
   const std::vector<ShownEvent> events = shown_events(k->c);
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].id, "file");

@@ -41,7 +41,7 @@ TEST(HtmlReport, RefusedImpactStillGivesAPageThatSaysSo) {
   // The Buick driven away from the Chevy: the vehicles are not closing at the impact point.
   scenario::Scenario s = scenario::load_scenario_file(kScenario);
   s.impact->motion_2->v_W_mps = -s.impact->motion_2->v_W_mps;
-  const auto k = run_case(std::move(s));
+  const auto k = case_of(std::move(s));
   ASSERT_NE(k->c.event.impact.result.status, sim::ImpactStatus::Ok);
   const std::string p = html_report(k->c, provenance_of(k->s), units::DisplaySystem::US, html_report_defaults());
   EXPECT_NE(p.find("The impulse model refused the impact: " + std::string(sim::status_name(k->c.event.impact.result.status))),
@@ -56,7 +56,7 @@ TEST(HtmlReport, TextFromTheScenarioIsEscaped) {
   scenario::Scenario s = scenario::load_scenario_file(kScenario);
   s.name = "Test </script><script>alert(1)</script> & \"quotes\"";
   s.evidence.rests[0].source = "<img src=x onerror=alert(2)>";
-  const auto k = run_case(std::move(s));
+  const auto k = case_of(std::move(s));
   const std::string p = html_report(k->c, provenance_of(k->s), units::DisplaySystem::US, html_report_defaults());
   EXPECT_EQ(p.find("<script>alert"), std::string::npos);
   EXPECT_EQ(p.find("<img"), std::string::npos);

@@ -25,7 +25,7 @@ namespace report_html_studies_test {
 using namespace crashfit::test;  // the page readers and the IPTM case (tests/support/html_case.h)
 
 TEST(HtmlReport, MonteCarloSectionWithHistograms) {
-  const auto k = run_case(scenario::load_scenario_file(kScenario), 2000);
+  const auto k = case_of(scenario::load_scenario_file(kScenario), 2000);
   const std::string p = html_report(k->c, provenance_of(k->s), units::DisplaySystem::SI, html_report_defaults());
   EXPECT_NE(p.find("id=\"monte-carlo\""), std::string::npos);
   // |Δv| and the closing speed (the Chevy was at rest: a known closing direction) of each EDR under
@@ -94,7 +94,7 @@ TEST(HtmlReport, FixedObjectImpactWithAFit) {
 }
 
 TEST(HtmlReport, FitAndPositionMapSections) {
-  auto k = run_case(scenario::load_scenario_file(kScenario));
+  auto k = case_of(scenario::load_scenario_file(kScenario));
   ASSERT_TRUE(k->s.fit.has_value());
   scenario::FitSpec def = *k->s.fit;
   def.profile = scenario::FitProfileMode::Fixed;
@@ -170,7 +170,7 @@ TEST(HtmlReport, FitAndPositionMapSections) {
 TEST(HtmlReport, InconsistentFitIsShownAsSuch) {
   scenario::Scenario s = scenario::load_scenario_file(kScenario);
   s.evidence.rests[0].cg_displacement_m = 600 * 0.3048;
-  auto k = run_case(s);
+  auto k = case_of(s);
   scenario::FitSpec def = *k->s.fit;
   def.profile = scenario::FitProfileMode::None;
   def.max_evaluations = 60;
@@ -191,7 +191,7 @@ TEST(HtmlReport, InconsistentFitIsShownAsSuch) {
 // the file's motion alone.
 TEST(HtmlReport, FailedFitIsShownAsFailed) {
   scenario::Scenario s = scenario::load_scenario_file(kScenario);
-  auto k = run_case(s);
+  auto k = case_of(s);
   scenario::Scenario broken = k->s;
   broken.trajectory.rtol = 1e-300;
   broken.trajectory.atol = 1e-300;

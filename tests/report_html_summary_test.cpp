@@ -14,7 +14,7 @@ namespace crashfit::report::html {
 namespace report_html_summary_test {
 
 TEST(HtmlSummary, VehiclesAndEvidenceWithoutAFit) {
-  const auto k = test::run_case(scenario::load_scenario_file(test::kScenario));
+  const auto k = test::case_of(scenario::load_scenario_file(test::kScenario));
   const std::string s = summary_section(k->c, Display{units::DisplaySystem::US});
   EXPECT_EQ(s.rfind("<section id=\"summary\">", 0), 0u);
   EXPECT_NE(s.find("The scenario has no [fit]"), std::string::npos);

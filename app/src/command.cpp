@@ -134,15 +134,19 @@ void make_output_dir(const std::string& dir) {
 
 bool shows_progress(const std::ostream& err) { return &err == &std::cerr && isatty(STDERR_FILENO) != 0; }
 
-optimizer::FitProblem fit_problem_for(const scenario::Scenario& s, const std::string& variant, units::DisplaySystem display,
-                                      std::ostream& err, unsigned threads) {
-  optimizer::FitProblem problem = optimizer::make_fit_problem(s, optimizer::fit_configuration(s, variant));
-  for (const inference::EdrSpread& e : inference::fill_edr_tolerances(problem, threads)) {
+void print_edr_spreads(const std::vector<inference::EdrSpread>& spreads, units::DisplaySystem display, std::ostream& err) {
+  for (const inference::EdrSpread& e : spreads) {
     err << "crashfit: EDR " << e.edr << " of " << e.vehicle << ": sigma of the corrected dv from the Monte Carlo ("
         << e.trials_ok << " trials, corridor " << e.corridor << "): "
         << units::format_quantity(e.sigma_x_mps, units::Dimension::Speed, display) << " along x, "
         << units::format_quantity(e.sigma_y_mps, units::Dimension::Speed, display) << " along y\n";
   }
+}
+
+optimizer::FitProblem fit_problem_for(const scenario::Scenario& s, const std::string& variant, units::DisplaySystem display,
+                                      std::ostream& err, unsigned threads) {
+  optimizer::FitProblem problem = optimizer::make_fit_problem(s, optimizer::fit_configuration(s, variant));
+  print_edr_spreads(inference::fill_edr_tolerances(problem, threads), display, err);
   return problem;
 }
 

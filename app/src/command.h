@@ -7,7 +7,9 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
 
+#include "inference/edr_evidence.h"
 #include "optimizer/fit.h"
 #include "scenario/scenario.h"
 #include "sim/event.h"
@@ -63,9 +65,12 @@ int report_trajectory_failures(const sim::EventResult& e, std::ostream& err);
 // else 0. (A fit none of whose evaluations succeeded goes through report_failed_fit.)
 int report_fit_quality(const optimizer::FitResult& r, std::ostream& err);
 
+// Names on `err` each σ of an EDR's corrected Δv that the Monte Carlo gave an edr_dv target.
+void print_edr_spreads(const std::vector<inference::EdrSpread>& spreads, units::DisplaySystem display, std::ostream& err);
+
 // The fit problem of a scenario's [fit] (or its variant), checked, with the Monte Carlo's σ of
 // every edr_dv target that gives no tolerance (inference/edr_evidence.h); each such σ is named on
-// `err`. Shared by fit, posterior and report.
+// `err` (print_edr_spreads). Shared by fit and posterior; the report runs it in report::run_case.
 optimizer::FitProblem fit_problem_for(const scenario::Scenario& s, const std::string& variant, units::DisplaySystem display,
                                       std::ostream& err, unsigned threads = 0);
 

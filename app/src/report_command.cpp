@@ -10,14 +10,10 @@
 #include "app/cli.h"
 #include "command.h"
 #include "version.h"
-#include "edr/position_map.h"
-#include "edr/scenario_correction.h"
-#include "inference/event_posterior.h"
-#include "optimizer/fit.h"
-#include "report/html_report.h"
 #include "geom/sha256.h"
+#include "report/case_run.h"
+#include "report/html_report.h"
 #include "sim/event.h"
-#include "uncertainty/monte_carlo.h"
 
 namespace crashfit::app {
 
@@ -48,74 +44,19 @@ int run_report(const ReportOptions& o, std::ostream& out, std::ostream& err) {
 
   // On a terminal, each stage as it starts (the page takes seconds: the Monte Carlo and the fit).
   const bool progress = shows_progress(err);
-  auto stage = [&](const std::string& what) {
-    if (progress) err << "\rcrashfit report: " << what << "                    " << std::flush;
-  };
+  auto stage = [&](const std::string& what) { err << "\rcrashfit report: " << what << "                    " << std::flush; };
 
-  report::CaseResults c;
-  c.scenario = &s;
-  c.correction_def = edr::correction_defaults();
-  const bool has_edrs = std::any_of(s.vehicles.begin(), s.vehicles.end(), [](const auto& v) { return !v.edrs.empty(); });
-  // The paper's correction (and its Monte Carlo) is a model of two vehicles: an impact with a fixed
-  // object has neither on the page.
-  const bool correctable = has_edrs && !(s.impact && s.impact->object);
-  if (correctable) c.correction = edr::correct_scenario(s, std::nullopt, c.correction_def);
-  stage("the impact and the trajectories to rest");
-  c.event = sim::simulate_event(s);
-  if (s.uncertainty && correctable) {
-    // As `crashfit mc` runs without --corridor: the readings as recorded, and within the
-    // scenario's Δv corridor (or the paper's when it names none).
-    uncertainty::McConfig cfg;
-    cfg.trials = s.uncertainty->trials ? *s.uncertainty->trials : uncertainty::mc_defaults().trials;
-    scenario::CorridorSpec with = scenario::paper_corridor();
-    if (s.uncertainty->corridor && s.uncertainty->corridor->model != scenario::CorridorModel::None) with = *s.uncertainty->corridor;
-    cfg.corridors = {scenario::CorridorSpec{}, with};
-    stage("the Monte Carlo, " + std::to_string(cfg.trials) + " trials per EDR and corridor");
-    c.monte_carlo = uncertainty::run_monte_carlo(s, cfg);
+  report::CaseRunDef def = report::case_run_defaults();
+  def.fit_variant = o.fit_variant;
+  if (o.posterior_draws >= 0) def.posterior_draws = static_cast<std::uint64_t>(o.posterior_draws);
+  def.crashfit_version = kVersion;
+  report::CaseRun run = report::run_case(s, def, progress ? report::CaseProgress(stage) : report::CaseProgress());
+  const report::CaseResults& c = run.results;
+  print_edr_spreads(run.edr_spreads, display, err);
+  if (c.posterior) {
+    for (const std::string& w : c.posterior->warnings) err << "crashfit: warning: posterior: " << w << "\n";
   }
-  // The position maps need a true Δv at the CG: an accelerometer there. Without one the page
-  // leaves them out and says why (as `crashfit map` would refuse).
-  std::string maps_skipped;
-  if (has_edrs && s.impact) {
-    try {
-      report::MapCase m;
-      stage("the EDR position maps");
-      m.truth = edr::map_truth(s, "");
-      m.figures = edr::paper_figures(s, m.truth, edr::position_map_defaults());
-      c.maps = std::move(m);
-    } catch (const InputError& e) {
-      maps_skipped = e.what();
-    }
-  }
-  if (s.fit) {
-    const scenario::FitSpec def = optimizer::fit_configuration(s, o.fit_variant);
-    optimizer::FitProblem problem = fit_problem_for(s, o.fit_variant, display, err);
-    optimizer::FitProgress fit_progress;
-    if (progress) {
-      fit_progress = [&](const char* name, int done, int budget) {
-        stage("the fit, " + std::string(name) + " " + std::to_string(done) + " of " + std::to_string(budget));
-      };
-    }
-    optimizer::FitResult result = optimizer::run_fit(problem, optimizer::fit_options(def), fit_progress);
-    c.fit = report::fit_case(std::move(problem), std::move(result));
-    if (o.posterior_draws != 0) {
-      inference::PosteriorDef pd = inference::posterior_defaults();
-      if (o.posterior_draws > 0) pd.draws = static_cast<std::uint64_t>(o.posterior_draws);
-      uncertainty::SamplerConfig cfg = inference::sampler_config(c.fit->problem, pd);
-      cfg.seed = s.seed;
-      cfg.crashfit_version = kVersion;
-      cfg.scenario_sha256 = geom::sha256_hex(s.text);
-      if (progress) {
-        cfg.progress = [&](std::uint64_t done, std::uint64_t total) {
-          stage("the posterior, step " + std::to_string(done) + " of " + std::to_string(total));
-        };
-      }
-      c.posterior = inference::run_event_posterior(c.fit->problem, pd, cfg, {});
-      for (const std::string& w : c.posterior->warnings) err << "crashfit: warning: posterior: " << w << "\n";
-    }
-  } else if (!o.fit_variant.empty()) {
-    (void)optimizer::fit_configuration(s, o.fit_variant);  // the InputError for a missing [fit]
-  }
+  const std::string& maps_skipped = run.maps_skipped;
 
   report::Provenance p;
   p.version = kVersion;

@@ -69,7 +69,7 @@ struct Case {
 
 // The stages as `crashfit report` runs them, without the Monte Carlo unless asked for (with
 // `mc_trials` trials).
-inline std::unique_ptr<Case> run_case(scenario::Scenario s, std::uint64_t mc_trials = 0) {
+inline std::unique_ptr<Case> case_of(scenario::Scenario s, std::uint64_t mc_trials = 0) {
   auto k = std::make_unique<Case>();
   k->s = std::move(s);
   vehicle::resolve_impulse_centroids(k->s);
@@ -93,7 +93,7 @@ inline Provenance provenance_of(const scenario::Scenario& s) {
 class IptmReport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    k_ = run_case(scenario::load_scenario_file(kScenario)).release();
+    k_ = case_of(scenario::load_scenario_file(kScenario)).release();
     page_ = new std::string(html_report(k_->c, provenance_of(k_->s), units::DisplaySystem::US, html_report_defaults()));
   }
   static void TearDownTestSuite() {
