@@ -38,13 +38,13 @@ std::string percent(double f) { return fixed(100.0 * f, 2) + " %"; }
 std::string solver_text(const sim::TrajectoryDef& t, DisplaySystem s) {
   char buf[160];
   std::snprintf(buf, sizeof buf, "trajectory: CVODE %s, rtol %.1e, atol %.1e, t_max %.0f s, rest below ",
-                t.method == sim::TrajectoryMethod::Adams ? "Adams" : "BDF", t.rtol, t.atol, t.t_max_s);
+                sim::method_title(t.method), t.rtol, t.atol, t.t_max_s);
   return buf + units::format_quantity(t.rest_speed_mps, Dimension::Speed, s, 3) + " and " +
          units::format_quantity(t.rest_yaw_rate_radps, Dimension::AngularRate, s, 3);
 }
 
 json solver_json(const sim::TrajectoryDef& t) {
-  return {{"method", t.method == sim::TrajectoryMethod::Adams ? "adams" : "bdf"},
+  return {{"method", sim::method_name(t.method)},
           {"rtol", t.rtol},
           {"atol", t.atol},
           {"t_max_s", t.t_max_s},

@@ -39,7 +39,7 @@ std::string provenance_section(const CaseResults& c, const Provenance& p) {
     std::snprintf(tol, sizeof tol,
                   "CVODE %s, rtol %.3g, atol %.3g, t_max %.3g s, output every %.3g s, max step %.3g s, rest below "
                   "%.3g m/s and %.3g deg/s; %ld steps, %ld RHS evaluations",
-                  d.method == sim::TrajectoryMethod::Adams ? "Adams" : "BDF", d.rtol, d.atol, d.t_max_s,
+                  sim::method_title(d.method), d.rtol, d.atol, d.t_max_s,
                   d.output_interval_s, d.max_step_s, d.rest_speed_mps, d.rest_yaw_rate_radps * kRadToDeg,
                   run.trajectory.steps, run.trajectory.rhs_evaluations);
     t.rows.push_back({"trajectory of " + run.vehicle->id, tol});

@@ -267,6 +267,26 @@ WheelMu wheel_mu(const TrajectoryModel& model, const TrajectoryState& y) noexcep
   return mu;
 }
 
+const char* method_title(TrajectoryMethod m) {
+  switch (m) {
+    case TrajectoryMethod::Adams:
+      return "Adams";
+    case TrajectoryMethod::Bdf:
+      return "BDF";
+  }
+  return "?";
+}
+
+const char* method_name(TrajectoryMethod m) {
+  switch (m) {
+    case TrajectoryMethod::Adams:
+      return "adams";
+    case TrajectoryMethod::Bdf:
+      return "bdf";
+  }
+  return "?";
+}
+
 const char* status_name(TrajectoryStatus s) {
   switch (s) {
     case TrajectoryStatus::AtRest:

@@ -187,9 +187,9 @@ CutsPlan make_cuts_plan(const scenario::Scenario& s) {
     if (k == 1 && !p.simulate_2) continue;
     sim::TrajectoryModel& m = p.model[static_cast<std::size_t>(k)];
     m = sim::trajectory_model_of(s, *v[k]);
-    // Only the end of a run is used: one output sample at t_max instead of one every 10 ms, so
-    // that a run's path holds two samples (the start and the end) and allocates once.
-    m.def.output_interval_s = m.def.t_max_s;
+    // Only the end of a run is used: no output samples (a run after the first on a thread
+    // allocates nothing).
+    m.def.record_path = false;
   }
   return p;
 }
@@ -386,7 +386,7 @@ WeightedResult run_weighted(const scenario::Scenario& s, const McConfig& cfg) {
     for (const EdrPlan& e : plan.edrs) {
       if (e.on_vehicle_1) continue;
       models[1] = sim::trajectory_model_of(s, *scenario::find_vehicle(s, cp.vehicle_2));
-      models[1].def.output_interval_s = models[1].def.t_max_s;
+      models[1].def.record_path = false;
     }
   }
   const int threads = cfg.threads > 0 ? static_cast<int>(cfg.threads) : tbb::this_task_arena::max_concurrency();

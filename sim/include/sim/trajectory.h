@@ -87,6 +87,9 @@ enum class TrajectoryMethod {
   // difference-quotient Jacobian. For stiff settings (a very small tire slip-speed scale).
   Bdf,
 };
+// The method's name as the reports print it ("Adams", "BDF") and as JSON records it ("adams", "bdf").
+const char* method_title(TrajectoryMethod m);
+const char* method_name(TrajectoryMethod m);
 
 // Solver and model options (not physical data). The defaults are trajectory_defaults().
 struct TrajectoryDef {
