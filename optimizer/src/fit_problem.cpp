@@ -11,6 +11,7 @@
 #include "geom/polygon.h"
 #include "edr/scenario_correction.h"
 #include "scenario/names.h"
+#include "sim/rest_difference.h"
 #include "vehicle/crush_profile.h"
 #include "vehicle/inertia.h"
 
@@ -457,12 +458,14 @@ Evaluation evaluate_targets(const FitProblem& p, const sim::EventResult& e) {
     switch (d.kind) {
       case FitTargetKind::Rest: {
         const scenario::RestEvidence& r = p.base.evidence.rests[static_cast<std::size_t>(t.rest_index)];
-        if (r.position_W_m) {
-          te.residuals.push_back({"position", (tr.rest_position_W_m - *r.position_W_m).norm(), 0.0, *d.tolerance_position_m,
-                                  (tr.rest_position_W_m - *r.position_W_m).norm() / *d.tolerance_position_m, Dimension::Length});
+        const sim::RestDifference diff = sim::rest_difference(tr, r);
+        if (diff.offset_W_m) {
+          const double distance = diff.offset_W_m->norm();
+          te.residuals.push_back({"position", distance, 0.0, *d.tolerance_position_m, distance / *d.tolerance_position_m,
+                                  Dimension::Length});
         }
-        if (r.heading_rad) {
-          const double dpsi = geom::wrap_angle(tr.rest_heading_rad - *r.heading_rad);
+        if (diff.heading_rad) {
+          const double dpsi = *diff.heading_rad;
           te.residuals.push_back({"heading", *r.heading_rad + dpsi, *r.heading_rad, *d.tolerance_heading_rad,
                                   dpsi / *d.tolerance_heading_rad, Dimension::Angle});
         }

@@ -5,6 +5,7 @@
 #include "report/impact_report.h"
 #include "markup.h"
 #include "report/simulate_report.h"
+#include "sim/rest_difference.h"
 
 namespace crashfit::report::html {
 
@@ -78,24 +79,25 @@ std::string rest_tables(const sim::EventResult& e, const Display& d) {
       x.rows.push_back({run.vehicle->id, "rest", "", "not documented", "", ""});
       continue;
     }
-    if (ev->cg_displacement_m) {
+    const sim::RestDifference diff = sim::rest_difference(r, *ev);
+    if (diff.displacement_m) {
       x.rows.push_back({run.vehicle->id, "CG displacement (" + L + ")", d.num(r.cg_displacement_m, Dimension::Length, 2),
                         d.num(*ev->cg_displacement_m, Dimension::Length, 2),
-                        d.num(r.cg_displacement_m - *ev->cg_displacement_m, Dimension::Length, 2), ev->source});
+                        d.num(*diff.displacement_m, Dimension::Length, 2), ev->source});
     }
-    if (ev->rotation_rad) {
+    if (diff.rotation_rad) {
       x.rows.push_back({run.vehicle->id, "total rotation (deg)", fixed(r.total_rotation_rad * kRadToDeg, 1),
-                        fixed(*ev->rotation_rad * kRadToDeg, 1), fixed((r.total_rotation_rad - *ev->rotation_rad) * kRadToDeg, 1),
+                        fixed(*ev->rotation_rad * kRadToDeg, 1), fixed(*diff.rotation_rad * kRadToDeg, 1),
                         ev->source});
     }
-    if (ev->position_W_m) {
+    if (diff.offset_W_m) {
       x.rows.push_back({run.vehicle->id, "rest CG (" + L + ")", d.vec(r.rest_position_W_m, Dimension::Length, 2),
                         d.vec(*ev->position_W_m, Dimension::Length, 2),
-                        "distance " + d.num((r.rest_position_W_m - *ev->position_W_m).norm(), Dimension::Length, 2), ev->source});
+                        "distance " + d.num(diff.offset_W_m->norm(), Dimension::Length, 2), ev->source});
     }
-    if (ev->heading_rad) {
+    if (diff.heading_rad) {
       x.rows.push_back({run.vehicle->id, "rest heading (deg)", fixed(wrap_deg(r.rest_heading_rad), 1), fixed(wrap_deg(*ev->heading_rad), 1),
-                        fixed(wrap_deg(r.rest_heading_rad - *ev->heading_rad), 1), ev->source});
+                        fixed(*diff.heading_rad * kRadToDeg, 1), ev->source});
     }
   }
   std::string out = html_table(t, "Simulated trajectories to rest (CVODE)");

@@ -6,6 +6,7 @@
 
 #include "provenance.h"
 #include "report/table.h"
+#include "sim/rest_difference.h"
 
 namespace crashfit::report {
 
@@ -71,28 +72,29 @@ std::string simulate_table(const scenario::Scenario& s, const sim::EventResult& 
       continue;
     }
     const auto& r = run.trajectory;
-    if (ev->cg_displacement_m) {
+    const sim::RestDifference diff = sim::rest_difference(r, *ev);
+    if (diff.displacement_m) {
       x.rows.push_back({run.vehicle->id, "CG displacement (" + L + ")", conv(r.cg_displacement_m, Dimension::Length, 2),
                         conv(*ev->cg_displacement_m, Dimension::Length, 2),
-                        conv(r.cg_displacement_m - *ev->cg_displacement_m, Dimension::Length, 2), ev->source});
+                        conv(*diff.displacement_m, Dimension::Length, 2), ev->source});
     }
-    if (ev->rotation_rad) {
+    if (diff.rotation_rad) {
       x.rows.push_back({run.vehicle->id, "total rotation (deg)", fixed(r.total_rotation_rad * kRadToDeg, 1),
-                        fixed(*ev->rotation_rad * kRadToDeg, 1), fixed((r.total_rotation_rad - *ev->rotation_rad) * kRadToDeg, 1),
+                        fixed(*ev->rotation_rad * kRadToDeg, 1), fixed(*diff.rotation_rad * kRadToDeg, 1),
                         ev->source});
     }
-    if (ev->position_W_m) {
+    if (diff.offset_W_m) {
       // The position earth-frame (X, Y), and how far apart the two are.
       auto xy = [&](const sim::Vec2& p) {
         return pair_text('(', conv(p.x(), Dimension::Length, 2), conv(p.y(), Dimension::Length, 2), ')');
       };
-      const sim::Vec2 off = r.rest_position_W_m - *ev->position_W_m;
+      const sim::Vec2 off = *diff.offset_W_m;
       x.rows.push_back({run.vehicle->id, "rest CG (" + L + ")", xy(r.rest_position_W_m), xy(*ev->position_W_m),
                         xy(off) + ", " + conv(off.norm(), Dimension::Length, 2) + " apart", ev->source});
     }
-    if (ev->heading_rad) {
+    if (diff.heading_rad) {
       x.rows.push_back({run.vehicle->id, "rest heading (deg)", fixed(wrap_deg(r.rest_heading_rad), 1), fixed(wrap_deg(*ev->heading_rad), 1),
-                        fixed(wrap_deg(r.rest_heading_rad - *ev->heading_rad), 1), ev->source});
+                        fixed(*diff.heading_rad * kRadToDeg, 1), ev->source});
     }
   }
   out += "\nRest against the evidence\n" + render(x);

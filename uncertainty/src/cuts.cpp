@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "sim/event.h"
+#include "sim/rest_difference.h"
 #include "vehicle/inertia.h"
 
 namespace crashfit::uncertainty {
@@ -83,22 +84,21 @@ double RestResidual::chi2() const {
 
 RestResidual rest_residual(const RestTarget& t, const sim::TrajectoryResult& r) {
   RestResidual out;
-  const scenario::RestEvidence& e = *t.evidence;
-  if (e.cg_displacement_m) {
-    out.normalised[0] = (r.cg_displacement_m - *e.cg_displacement_m) / *t.tolerance_displacement_m;
+  const sim::RestDifference d = sim::rest_difference(r, *t.evidence);
+  if (d.displacement_m) {
+    out.normalised[0] = *d.displacement_m / *t.tolerance_displacement_m;
     ++out.components;
   }
-  if (e.rotation_rad) {  // total rotations are compared unwrapped (CONVENTIONS.md)
-    out.normalised[1] = (r.total_rotation_rad - *e.rotation_rad) / *t.tolerance_rotation_rad;
+  if (d.rotation_rad) {
+    out.normalised[1] = *d.rotation_rad / *t.tolerance_rotation_rad;
     ++out.components;
   }
-  if (e.position_W_m) {
-    out.normalised[2] = (r.rest_position_W_m - *e.position_W_m).norm() / *t.tolerance_position_m;
+  if (d.offset_W_m) {
+    out.normalised[2] = d.offset_W_m->norm() / *t.tolerance_position_m;
     ++out.components;
   }
-  if (e.heading_rad) {  // a heading is an angle modulo a full turn
-    out.normalised[3] =
-        std::remainder(r.rest_heading_rad - *e.heading_rad, 2.0 * std::numbers::pi) / *t.tolerance_heading_rad;
+  if (d.heading_rad) {
+    out.normalised[3] = *d.heading_rad / *t.tolerance_heading_rad;
     ++out.components;
   }
   return out;
