@@ -253,8 +253,7 @@ std::optional<double> closing_speed_along(double closing_speed_pdof_mps, const V
   if (!(nu > 0.0) || !finite(nu) || !(nw > 0.0) || !finite(nw) || !finite(closing_speed_pdof_mps)) return std::nullopt;
   const double norms = nu * nw;
   const double dot = dv_1_hat.dot(closing_dir_1);
-  const bool scaled = norms >= std::numeric_limits<double>::min() && norms <= std::numeric_limits<double>::max() &&
-                      finite(dot);
+  const bool scaled = normal_positive(norms) && finite(dot);
   const double cos_phi = scaled ? std::abs(dot) / norms : std::abs((dv_1_hat / nu).dot(closing_dir_1 / nw));
   if (cos_phi < kDirectionTolerance) return std::nullopt;
   return closing_speed_pdof_mps / cos_phi;
