@@ -11,8 +11,9 @@ bin=${1:-build/crashfit}
 out=${2:-build/validation-posterior}
 scenario=scenarios/iptm-2018-test3.toml
 mkdir -p "$out"
-sbc_test=$(dirname "$bin")/tests/inference_event_sbc_test
-if [[ -x $sbc_test && ${SBC_N:-200} != 0 ]]; then
+sbc_test=$(dirname "$bin")/tests/crashfit_inference_tests
+if [[ ${SBC_N:-200} != 0 ]]; then
+  [[ -x $sbc_test ]] || { echo "validate-posterior: $sbc_test not built (cmake --build build)" >&2; exit 1; }
   CRASHFIT_SBC_REPLICATIONS=${SBC_N:-200} "$sbc_test" --gtest_also_run_disabled_tests --gtest_filter='EventSbc.*' \
     > "$out/sbc.txt" 2>&1 || true
   grep -E '^(SBC of|buick|road|impact)' "$out/sbc.txt" || true
