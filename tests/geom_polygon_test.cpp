@@ -26,7 +26,7 @@ TEST(Inside, ConvexPolygonBoundaryIncluded) {
   EXPECT_TRUE(inside(kSquare, Vec2(0.0, 0.0)));  // on a vertex
   EXPECT_FALSE(inside(kSquare, Vec2(1.0 + 1e-12, 0.5)));
   EXPECT_FALSE(inside(kSquare, Vec2(0.5, -1e-12)));
-  EXPECT_FALSE(inside({Vec2(0, 0), Vec2(1, 0)}, Vec2(0.5, 0.0)));  // fewer than 3 vertices
+  EXPECT_FALSE(inside(std::vector<Vec2>{Vec2(0, 0), Vec2(1, 0)}, Vec2(0.5, 0.0)));  // fewer than 3 vertices
 }
 
 TEST(DistanceToPolygon, ZeroInsideNearestPointOutside) {
@@ -34,8 +34,8 @@ TEST(DistanceToPolygon, ZeroInsideNearestPointOutside) {
   EXPECT_EQ(distance_to_polygon(kSquare, Vec2(0.5, 3.0)), 2.0);
   EXPECT_EQ(distance_to_polygon(kSquare, Vec2(4.0, 5.0)), 5.0);  // to the corner (1, 1): 3-4-5
   // Fewer than 3 vertices: the distance to the segment or point they form.
-  EXPECT_EQ(distance_to_polygon({Vec2(0, 0), Vec2(2, 0)}, Vec2(1, 0.5)), 0.5);
-  EXPECT_EQ(distance_to_polygon({Vec2(1, 1)}, Vec2(4, 5)), 5.0);
+  EXPECT_EQ(distance_to_polygon(std::vector<Vec2>{Vec2(0, 0), Vec2(2, 0)}, Vec2(1, 0.5)), 0.5);
+  EXPECT_EQ(distance_to_polygon(std::vector<Vec2>{Vec2(1, 1)}, Vec2(4, 5)), 5.0);
 }
 
 TEST(SignedDistance, NegativeInsidePositiveOutsideForANonConvexPolygon) {

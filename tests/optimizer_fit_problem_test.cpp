@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "tests/support/allocation_counter.h"
 #include "tests/support/fit.h"
 #include "tests/support/iptm.h"
 #include "vehicle/crush_profile.h"
@@ -93,6 +94,84 @@ TEST(FitProblem, EachParameterSetsItsField) {
   EXPECT_EQ(a.impact->r_1P_m.y(), p.base.impact->r_1P_m.y());
   EXPECT_EQ(p.parameters[6].name, "chevy.rear_right.brake");
   EXPECT_EQ(p.parameters[7].name, "chevy.front.steer");
+}
+
+// The evaluation's event model (set_parameters on a copy of problem.model) against the fitted
+// scenario (apply_parameters, then the whole validation again): every kind of parameter, on both
+// vehicles, at three points, gives the same impact and the same rests bit for bit. The workspace is
+// reused across the points, in both orders, so a field left over from the point before would show.
+TEST(FitProblem, SetParametersGivesTheEventOfTheFittedScenario) {
+  const auto s = iptm();
+  scenario::FitSpec f = speed_fit();
+  f.parameters.push_back(param(FitParameterKind::Heading, "buick", -90 * kDeg, -100 * kDeg, -80 * kDeg));
+  f.parameters.push_back(param(FitParameterKind::ContactAngle, "", -90 * kDeg, -120 * kDeg, -60 * kDeg));
+  f.parameters.push_back(param(FitParameterKind::Restitution, "", 0.15, 0.05, 0.25));
+  f.parameters.push_back(param(FitParameterKind::Friction, "", 0.6, 0.2, 1.0));
+  f.parameters.push_back(param(FitParameterKind::RoadFriction, "", 0.75, 0.6, 0.9));
+  f.parameters.push_back(param(FitParameterKind::Brake, "chevy", 1.0, 0.0, 1.0, 3));
+  f.parameters.push_back(param(FitParameterKind::Steer, "chevy", 0.0, -0.5, 0.5, scenario::kFitFrontWheels));
+  f.parameters.push_back(param(FitParameterKind::Steer, "buick", 0.0, -0.5, 0.5, 1));
+  f.parameters.push_back(param(FitParameterKind::YawInertia, "chevy", 2500.0, 2000.0, 3500.0));
+  f.parameters.push_back(param(FitParameterKind::YawInertia, "buick", 2800.0, 2000.0, 3500.0));
+  auto off = param(FitParameterKind::ImpactOffset, "", 0.0, -0.1, 0.1);
+  off.crush = "contact damage only";
+  f.parameters.push_back(off);
+  f.targets.push_back(test::impact_point_target("chevy", "contact damage only", 1 * kIn));
+  const FitProblem p = make_fit_problem(s, f);
+  const std::vector<std::vector<double>> points = {
+      {25 * kMph, -85 * kDeg, -95 * kDeg, 0.2, 0.5, 0.72, 0.4, -0.1, 0.05, 2400.0, 3000.0, 0.05},
+      {31 * kMph, -93 * kDeg, -88 * kDeg, 0.1, 0.3, 0.85, 0.0, 0.2, -0.3, 3100.0, 2200.0, -0.04},
+      initial_values(p)};
+  Workspace ws = make_workspace(p);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t n = 0; n < points.size(); ++n) {
+      const std::vector<double>& x = points[pass == 0 ? n : points.size() - 1 - n];
+      const sim::EventResult ref = sim::simulate_event(apply_parameters(p, x));
+      const Evaluation ref_ev = evaluate_targets(p, ref);
+      const Evaluation& ev = evaluate(p, x.data(), ws);
+      ASSERT_TRUE(ev.ok) << ev.failure;
+      EXPECT_EQ(ev.objective, ref_ev.objective);
+      EXPECT_EQ(ev.chi_square, ref_ev.chi_square);
+      const sim::EventResult& e = ws.event;
+      EXPECT_EQ(e.impact.input.state_2.r_W_m, ref.impact.input.state_2.r_W_m);
+      EXPECT_EQ(e.impact.input.contact.n_W, ref.impact.input.contact.n_W);
+      EXPECT_EQ(e.impact.result.body_1.dv_B_mps, ref.impact.result.body_1.dv_B_mps);
+      EXPECT_EQ(e.impact.result.body_2.dyaw_rate_radps, ref.impact.result.body_2.dyaw_rate_radps);
+      EXPECT_EQ(e.impact.inertia_2.value_kgm2, ref.impact.inertia_2.value_kgm2);
+      ASSERT_EQ(e.vehicles.size(), 2u);
+      for (std::size_t k = 0; k < 2; ++k) {
+        EXPECT_EQ(e.vehicles[k].trajectory.rest_position_W_m, ref.vehicles[k].trajectory.rest_position_W_m) << k;
+        EXPECT_EQ(e.vehicles[k].trajectory.rest_heading_rad, ref.vehicles[k].trajectory.rest_heading_rad) << k;
+        EXPECT_EQ(e.vehicles[k].trajectory.steps, ref.vehicles[k].trajectory.steps) << k;
+        // Without path targets the evaluation records no path (the fitted scenario's run does).
+        EXPECT_TRUE(e.vehicles[k].trajectory.path.empty());
+        EXPECT_FALSE(ref.vehicles[k].trajectory.path.empty());
+      }
+    }
+  }
+}
+
+// One evaluation on a workspace after the first allocates nothing, as a Monte Carlo trial: the
+// event model is set, not copied from the scenario, and the event and the residuals are written in
+// place.
+TEST(FitProblem, AnEvaluationOnAWorkspaceAllocatesNothingAfterTheFirst) {
+  const auto s = iptm();
+  scenario::FitSpec f = speed_fit();
+  f.parameters.push_back(param(FitParameterKind::RoadFriction, "", 0.75, 0.6, 0.9));
+  auto off = param(FitParameterKind::ImpactOffset, "", 0.0, -0.1, 0.1);
+  off.crush = "contact damage only";
+  f.parameters.push_back(off);
+  f.targets.push_back(test::impact_point_target("chevy", "contact damage only", 1 * kIn));
+  const FitProblem p = make_fit_problem(s, f);
+  Workspace ws = make_workspace(p);
+  const double x0[] = {27 * kMph, 0.75, 0.0};
+  const double x1[] = {29 * kMph, 0.70, 0.03};
+  ASSERT_TRUE(evaluate(p, x0, ws).ok);
+  const long before = test::allocations();
+  const bool ok = evaluate(p, x1, ws).ok;
+  const long used = test::allocations() - before;
+  ASSERT_TRUE(ok) << ws.evaluation.failure;
+  EXPECT_EQ(used, 0);
 }
 
 // With the scenario's own values the residuals are those of the simulated event (sim::simulate_event

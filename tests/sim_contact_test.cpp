@@ -31,7 +31,7 @@ Vec2 rot(double psi, const Vec2& v) {
 Vec2 mirror(const Vec2& v) { return Vec2(v.x(), -v.y()); }
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-double area(const std::vector<Vec2>& v) {
+double area(std::span<const Vec2> v) {
   double a2 = 0;
   for (std::size_t i = 0; i < v.size(); ++i) a2 += cross(v[i], v[(i + 1) % v.size()]);
   return a2 / 2;
@@ -42,12 +42,12 @@ Outline box(double hx, double hy) { return Outline{{{hx, -hy}, {hx, hy}, {-hx, h
 
 // The largest distance from a point of `got` to the nearest point of `expected`, both ways: zero
 // when the two lists hold the same points in any order.
-double point_set_distance(const std::vector<Vec2>& got, const std::vector<Vec2>& expected) {
+double point_set_distance(std::span<const Vec2> got, const std::vector<Vec2>& expected) {
   if (got.size() != expected.size()) return std::numeric_limits<double>::infinity();
   double worst = 0;
   for (int pass = 0; pass < 2; ++pass) {
-    const auto& a = pass == 0 ? got : expected;
-    const auto& b = pass == 0 ? expected : got;
+    const std::span<const Vec2> a = pass == 0 ? got : std::span<const Vec2>(expected);
+    const std::span<const Vec2> b = pass == 0 ? std::span<const Vec2>(expected) : got;
     for (const Vec2& p : a) {
       double nearest = std::numeric_limits<double>::infinity();
       for (const Vec2& q : b) nearest = std::min(nearest, (p - q).norm());
@@ -229,7 +229,7 @@ TEST(ContactGeometry, SwappingTheBodiesFlipsTheNormal) {
     EXPECT_TRUE(a.overlapping && b.overlapping);
     EXPECT_NEAR(a.separation_m, b.separation_m, 1e-12);               // measured 0 and 0
     EXPECT_NEAR((*a.normal_W + *b.normal_W).norm(), 0.0, 1e-15);      // measured 0 and 0
-    EXPECT_LT(point_set_distance(a.manifold_points_W, b.manifold_points_W), 1e-12);  // measured 0 and 0
+    EXPECT_LT(point_set_distance(a.manifold_points_W, {b.manifold_points_W.begin(), b.manifold_points_W.end()}), 1e-12);  // measured 0 and 0
     EXPECT_NEAR(area(a.overlap_W), area(b.overlap_W), 1e-12);         // measured 3.3e-16 and 2.2e-16 m²
   }
 }

@@ -7,7 +7,7 @@
 namespace crashfit::geom {
 namespace {
 
-std::size_t next(const std::vector<Vec2>& p, std::size_t i) { return i + 1 < p.size() ? i + 1 : 0; }
+std::size_t next(std::span<const Vec2> p, std::size_t i) { return i + 1 < p.size() ? i + 1 : 0; }
 
 // |p − q|² for q the point of segment a-b nearest p: q = a + t·(b − a), t clamped to [0, 1].
 double point_segment_distance_squared(const Vec2& p, const Vec2& a, const Vec2& b) {
@@ -23,7 +23,7 @@ double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) noexc
   return std::sqrt(point_segment_distance_squared(p, a, b));
 }
 
-bool inside(const std::vector<Vec2>& polygon, const Vec2& p) noexcept {
+bool inside(std::span<const Vec2> polygon, const Vec2& p) noexcept {
   if (polygon.size() < 3) return false;
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     if (cross(polygon[next(polygon, i)] - polygon[i], p - polygon[i]) < 0) return false;
@@ -31,7 +31,7 @@ bool inside(const std::vector<Vec2>& polygon, const Vec2& p) noexcept {
   return true;
 }
 
-double distance_to_polygon(const std::vector<Vec2>& polygon, const Vec2& p) noexcept {
+double distance_to_polygon(std::span<const Vec2> polygon, const Vec2& p) noexcept {
   if (inside(polygon, p)) return 0.0;
   double d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < polygon.size(); ++i) {
@@ -40,7 +40,7 @@ double distance_to_polygon(const std::vector<Vec2>& polygon, const Vec2& p) noex
   return d;
 }
 
-double signed_distance(const std::vector<Vec2>& polygon, const Vec2& p) noexcept {
+double signed_distance(std::span<const Vec2> polygon, const Vec2& p) noexcept {
   const std::size_t n = polygon.size();
   if (n == 0) return std::numeric_limits<double>::infinity();
   double d2 = std::numeric_limits<double>::infinity();

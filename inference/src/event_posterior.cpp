@@ -155,23 +155,30 @@ bool derived_values(const optimizer::FitProblem& p, const double* theta, double*
   }
 }
 
-uncertainty::Evaluation log_posterior(const optimizer::FitProblem& p, const double* theta) {
+uncertainty::Evaluation log_posterior(const optimizer::FitProblem& p, const double* theta, optimizer::Workspace& ws) {
   const std::size_t d = p.parameters.size();
   double lp = 0.0;
   for (std::size_t i = 0; i < d; ++i) lp += log_prior_of(p.parameters[i], theta[i]);
   if (!(lp > -kInf)) return {-kInf, true};
-  const optimizer::Evaluation ev = optimizer::evaluate(p, std::vector<double>(theta, theta + d));
+  const optimizer::Evaluation& ev = optimizer::evaluate(p, theta, ws);
   if (!ev.ok) return {kNaN, false};
   return {lp - 0.5 * ev.chi_square, true};
 }
 
+uncertainty::Evaluation log_posterior(const optimizer::FitProblem& p, const double* theta) {
+  optimizer::Workspace ws = optimizer::make_workspace(p);
+  return log_posterior(p, theta, ws);
+}
+
 uncertainty::Target posterior_target(const optimizer::FitProblem& p) {
-  uncertainty::Target t;
+  std::vector<double> lo, hi;
   for (const auto& q : p.parameters) {
-    t.lo.push_back(q.def.lower);
-    t.hi.push_back(q.def.upper);
+    lo.push_back(q.def.lower);
+    hi.push_back(q.def.upper);
   }
-  t.log_density = [&p](const double* theta, void*) { return log_posterior(p, theta); };
+  uncertainty::Target t = uncertainty::make_target<optimizer::Workspace>(
+      std::move(lo), std::move(hi), [&p] { return optimizer::make_workspace(p); },
+      [&p](const double* theta, optimizer::Workspace& ws) { return log_posterior(p, theta, ws); });
   t.sample_prior = [&p](uncertainty::Stream& g, double* theta) {
     for (std::size_t i = 0; i < p.parameters.size(); ++i) theta[i] = sample_prior_of(p.parameters[i], g);
   };

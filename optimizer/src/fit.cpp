@@ -1,6 +1,7 @@
 #include "optimizer/fit.h"
 
 #include <algorithm>
+#include <optional>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -53,6 +54,8 @@ struct Objective {
   std::vector<std::string>* failures = nullptr;
   const FitProgress* progress = nullptr;
   int budget = 0;  // of the whole search, for the progress report
+  std::vector<double> x;            // the parameters of the point being evaluated, SI
+  std::optional<Workspace> scratch;  // made at the first evaluation
 
   std::vector<double> x_of(const std::vector<double>& uu) const {
     std::vector<double> x(uu.size());
@@ -65,7 +68,9 @@ struct Objective {
 
   double operator()(const std::vector<double>& v) {
     for (std::size_t j = 0; j < free.size(); ++j) u[static_cast<std::size_t>(free[j])] = v[j];
-    const Evaluation e = evaluate(*problem, x_of(u));
+    if (!scratch) scratch = make_workspace(*problem);
+    x = x_of(u);
+    const Evaluation& e = evaluate(*problem, x.data(), *scratch);
     ++evaluations;
     double f = e.objective;
     if (!e.ok) {

@@ -147,6 +147,23 @@ double distance_to_path(const std::vector<sim::PathSample>& path, const Vec2& p)
   return best;
 }
 
+// The problem's event model: its paths only when a target reads them.
+sim::EventModel event_model_of(const FitProblem& p) {
+  sim::EventModel m = sim::make_event_model(p.base);
+  const bool path = std::any_of(p.targets.begin(), p.targets.end(),
+                                [](const Target& t) { return t.def.kind == FitTargetKind::PathPoint; });
+  for (auto& t : m.trajectory) t.def.record_path = path;
+  return m;
+}
+
+// The event as an evaluation runs it: secondary contacts are looked for by the reports' full run
+// only (evaluate() with an event), as no target reads them.
+sim::EventDef evaluation_event_def() {
+  sim::EventDef d = sim::event_defaults();
+  d.check_secondary_contacts = false;
+  return d;
+}
+
 }  // namespace
 
 FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitSpec& fit) {
@@ -393,7 +410,32 @@ FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitSpec
   if (!b.road) {
     throw InputError({b.file, 0, "road"}, "the fit simulates the trajectories to rest, which need a [road] section");
   }
+  p.model = event_model_of(p);
   return p;
+}
+
+FitProblem::FitProblem(const FitProblem& o)
+    : base(o.base), parameters(o.parameters), targets(o.targets), variant(o.variant), description(o.description),
+      model(o.base.impact ? event_model_of(*this) : sim::EventModel{}) {}
+
+FitProblem::FitProblem(FitProblem&& o) noexcept(false)
+    : base(std::move(o.base)), parameters(std::move(o.parameters)), targets(std::move(o.targets)),
+      variant(std::move(o.variant)), description(std::move(o.description)),
+      model(base.impact ? event_model_of(*this) : sim::EventModel{}) {}
+
+FitProblem& FitProblem::operator=(const FitProblem& o) {
+  if (this != &o) *this = FitProblem(o);
+  return *this;
+}
+
+FitProblem& FitProblem::operator=(FitProblem&& o) noexcept(false) {
+  base = std::move(o.base);
+  parameters = std::move(o.parameters);
+  targets = std::move(o.targets);
+  variant = std::move(o.variant);
+  description = std::move(o.description);
+  model = base.impact ? event_model_of(*this) : sim::EventModel{};
+  return *this;
 }
 
 scenario::Scenario apply_parameters(const FitProblem& p, const std::vector<double>& x) {
@@ -444,14 +486,93 @@ scenario::Scenario apply_parameters(const FitProblem& p, const std::vector<doubl
   return s;
 }
 
+void set_parameters(const FitProblem& p, const double* x, sim::EventModel& m) {
+  const sim::EventModel& b = p.model;
+  sim::ImpactSetup& imp = m.impact;
+  imp.state_1 = b.impact.state_1;
+  imp.state_2 = b.impact.state_2;
+  imp.r_1P_m = b.impact.r_1P_m;
+  imp.normal_in_1_rad = b.impact.normal_in_1_rad;
+  imp.def = b.impact.def;
+  imp.inertia_1 = b.impact.inertia_1;
+  imp.inertia_2 = b.impact.inertia_2;
+  for (std::size_t k = 0; k < m.trajectory.size(); ++k) {
+    m.trajectory[k].road.mu = b.trajectory[k].road.mu;
+    m.trajectory[k].yaw_inertia_kgm2 = b.trajectory[k].yaw_inertia_kgm2;
+    m.trajectory[k].wheel_params = b.trajectory[k].wheel_params;
+  }
+  for (std::size_t i = 0; i < p.parameters.size(); ++i) {
+    const Parameter& q = p.parameters[i];
+    const double v = x[i];
+    // The vehicle's place in the impact: 0 for impact.vehicle_1, 1 for impact.vehicle_2.
+    const auto role = [&] {
+      return static_cast<std::size_t>(&p.base.vehicles[static_cast<std::size_t>(q.vehicle_index)] == imp.vehicle_1 ? 0 : 1);
+    };
+    switch (q.def.kind) {
+      case FitParameterKind::Speed: {
+        sim::BodyState& st = q.motion == 1 ? imp.state_1 : imp.state_2;
+        st.v_W_mps = v * geom::direction(st.heading_rad);
+        break;
+      }
+      case FitParameterKind::Heading: {
+        sim::BodyState& st = q.motion == 1 ? imp.state_1 : imp.state_2;
+        st.v_W_mps = geom::rotate(geom::rot(v - st.heading_rad), st.v_W_mps);
+        st.heading_rad = v;
+        break;
+      }
+      case FitParameterKind::ImpactOffset: imp.r_1P_m += v * q.offset_dir_1; break;
+      case FitParameterKind::ContactAngle: imp.normal_in_1_rad = v; break;
+      case FitParameterKind::Restitution: imp.def.restitution = v; break;
+      case FitParameterKind::Friction: imp.def.friction_cap = v; break;
+      case FitParameterKind::RoadFriction:
+        for (auto& t : m.trajectory) t.road.mu = v;
+        break;
+      case FitParameterKind::YawInertia: {
+        const std::size_t k = role();
+        (k == 0 ? imp.inertia_1 : imp.inertia_2) = {v, vehicle::InertiaSource::Given};
+        m.trajectory[k].yaw_inertia_kgm2 = v;
+        break;
+      }
+      case FitParameterKind::Brake:
+      case FitParameterKind::Steer: {
+        auto& wheels = m.trajectory[role()].wheel_params;
+        const bool front = q.def.wheel == scenario::kFitFrontWheels;
+        for (int w = front ? 0 : q.def.wheel; w <= (front ? 1 : q.def.wheel); ++w) {
+          tire::WheelParams& wp = wheels[static_cast<std::size_t>(w)];
+          if (q.def.kind == FitParameterKind::Steer) {
+            wp.steer_rad = v;
+          } else {
+            wp.mode = scenario::WheelMode::Braked;
+            wp.brake_fraction = v;
+          }
+        }
+        break;
+      }
+    }
+  }
+}
+
 Evaluation evaluate_targets(const FitProblem& p, const sim::EventResult& e) {
   Evaluation ev;
+  evaluate_targets(p, e, ev);
+  return ev;
+}
+
+void evaluate_targets(const FitProblem& p, const sim::EventResult& e, Evaluation& ev) {
   ev.ok = true;
+  ev.failure.clear();
+  ev.objective = 0.0;
+  ev.chi_square = 0.0;
+  ev.targets.resize(p.targets.size());
   const sim::BodyState* pre[] = {&e.impact.input.state_1, &e.impact.input.state_2};
   const sim::BodyImpact* post[] = {&e.impact.result.body_1, &e.impact.result.body_2};
-  for (const Target& t : p.targets) {
-    TargetEvaluation te;
+  for (std::size_t ti = 0; ti < p.targets.size(); ++ti) {
+    const Target& t = p.targets[ti];
+    TargetEvaluation& te = ev.targets[ti];
     te.name = t.name;
+    te.residuals.clear();
+    te.objective = 0.0;
+    te.chi_square = 0.0;
     const std::size_t k = static_cast<std::size_t>(t.role - 1);
     const sim::TrajectoryResult& tr = e.vehicles[k].trajectory;
     const scenario::FitTargetSpec& d = t.def;
@@ -551,46 +672,82 @@ Evaluation evaluate_targets(const FitProblem& p, const sim::EventResult& e) {
     }
     ev.objective += te.objective;
     ev.chi_square += te.chi_square;
-    ev.targets.push_back(std::move(te));
   }
-  return ev;
+}
+
+namespace {
+
+// Why a simulated event fails as an evaluation, or empty: the impulse model refused the impact, or
+// a trajectory could not be finished.
+std::string event_failure(const sim::EventResult& e) {
+  if (e.impact.result.status != sim::ImpactStatus::Ok) {
+    return std::string("the impulse model refused the impact: ") + sim::status_name(e.impact.result.status);
+  }
+  for (const auto& run : e.vehicles) {
+    const auto st = run.trajectory.status;
+    if (st == sim::TrajectoryStatus::SolverFailure || st == sim::TrajectoryStatus::InvalidInput) {
+      return run.vehicle->id + "'s trajectory: " + sim::status_name(st) +
+             (run.trajectory.cvode_flag_name.empty() ? "" : " (" + run.trajectory.cvode_flag_name + ")") +
+             (run.trajectory.message.empty() ? "" : ": " + run.trajectory.message);
+    }
+  }
+  return {};
+}
+
+// The targets' residuals on a simulated event into `ev`, or its failure.
+void evaluate_event(const FitProblem& p, const sim::EventResult& e, Evaluation& ev) {
+  std::string failure = event_failure(e);
+  if (failure.empty()) {
+    evaluate_targets(p, e, ev);
+    if (std::isfinite(ev.objective)) return;
+    failure = "a residual was not finite";
+  }
+  ev = Evaluation{};
+  ev.failure = std::move(failure);
+}
+
+void fail_with(Evaluation& ev, std::string failure) {
+  ev = Evaluation{};
+  ev.failure = std::move(failure);
+}
+
+}  // namespace
+
+Workspace make_workspace(const FitProblem& p) { return Workspace{p.model, {}, {}}; }
+
+const Evaluation& evaluate(const FitProblem& p, const double* x, Workspace& ws) {
+  try {
+    set_parameters(p, x, ws.model);
+    sim::simulate_event(ws.model, evaluation_event_def(), ws.event);
+    evaluate_event(p, ws.event, ws.evaluation);
+  } catch (const InputError& err) {
+    fail_with(ws.evaluation, std::string("the parameters give an invalid scenario: ") + err.what());
+  } catch (const ComputationError& err) {
+    fail_with(ws.evaluation, std::string("computation failed: ") + err.what());
+  }
+  return ws.evaluation;
 }
 
 Evaluation evaluate(const FitProblem& p, const std::vector<double>& x, scenario::Scenario* scenario_out, sim::EventResult* event) {
+  assert(x.size() == p.parameters.size());
+  if (scenario_out == nullptr && event == nullptr) {
+    Workspace ws = make_workspace(p);
+    return evaluate(p, x.data(), ws);
+  }
   scenario::Scenario local;
   scenario::Scenario& s = scenario_out ? *scenario_out : local;
-  Evaluation fail;
+  Evaluation ev;
   try {
     s = apply_parameters(p, x);
     sim::EventResult e = sim::simulate_event(s);
-    if (e.impact.result.status != sim::ImpactStatus::Ok) {
-      fail.failure = std::string("the impulse model refused the impact: ") + sim::status_name(e.impact.result.status);
-      if (event) *event = std::move(e);
-      return fail;
-    }
-    for (const auto& run : e.vehicles) {
-      const auto st = run.trajectory.status;
-      if (st == sim::TrajectoryStatus::SolverFailure || st == sim::TrajectoryStatus::InvalidInput) {
-        fail.failure = run.vehicle->id + "'s trajectory: " + sim::status_name(st) +
-                       (run.trajectory.cvode_flag_name.empty() ? "" : " (" + run.trajectory.cvode_flag_name + ")") +
-                       (run.trajectory.message.empty() ? "" : ": " + run.trajectory.message);
-        if (event) *event = std::move(e);
-        return fail;
-      }
-    }
-    Evaluation ev = evaluate_targets(p, e);
-    if (!std::isfinite(ev.objective)) {
-      fail.failure = "a residual was not finite";
-      return fail;
-    }
+    evaluate_event(p, e, ev);
     if (event) *event = std::move(e);
-    return ev;
   } catch (const InputError& err) {
-    fail.failure = std::string("the parameters give an invalid scenario: ") + err.what();
+    fail_with(ev, std::string("the parameters give an invalid scenario: ") + err.what());
   } catch (const ComputationError& err) {
-    fail.failure = std::string("computation failed: ") + err.what();
+    fail_with(ev, std::string("computation failed: ") + err.what());
   }
-  return fail;
+  return ev;
 }
 
 CrossCheckIndependence cross_check_independence(const FitProblem& p) {

@@ -14,30 +14,34 @@
 #include <box2d/b2_polygon_shape.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 namespace crashfit::sim {
 namespace {
 
-using Polygon = std::vector<Vec2>;  // a convex polygon's vertices, in the Outline winding
+using Points = std::span<const Vec2>;  // a convex polygon's vertices, in the Outline winding
+using Placed = geom::PointList<vehicle::kMaxOutlineVertices>;  // an outline placed in W
+using Clipped = geom::PointList<kMaxOverlapPoints>;           // Sutherland-Hodgman's lists
+using Segment = geom::PointList<4>;                           // a clipped edge: at most 2 points
 
 using geom::cross;
 using geom::point_segment_distance;
 
 using geom::finite;
 
-std::size_t next(const Polygon& p, std::size_t i) { return i + 1 < p.size() ? i + 1 : 0; }
+std::size_t next(Points p, std::size_t i) { return i + 1 < p.size() ? i + 1 : 0; }
 
 // Outward unit normal of edge i, (e_y, −e_x)/|e| for the Outline winding (vehicle/outline.h).
-Vec2 outward_normal(const Polygon& p, std::size_t i) {
+Vec2 outward_normal(Points p, std::size_t i) {
   const Vec2 e = p[next(p, i)] - p[i];
   return Vec2(e.y(), -e.x()) / e.norm();
 }
 
 // Separating-axis value of face i of `ref` against `other`: the signed distance of other's
 // deepest vertex from the line of face i, positive outside.
-double face_separation(const Polygon& ref, std::size_t i, const Polygon& other) {
+double face_separation(Points ref, std::size_t i, Points other) {
   const Vec2 n = outward_normal(ref, i);
   double s = std::numeric_limits<double>::infinity();
   for (const Vec2& v : other) s = std::min(s, n.dot(v - ref[i]));
@@ -50,7 +54,7 @@ struct BestFace {
 };
 
 // The face of `ref` with the largest separation; the first one of equals, as b2FindMaxSeparation.
-BestFace best_face(const Polygon& ref, const Polygon& other) {
+BestFace best_face(Points ref, Points other) {
   BestFace best;
   for (std::size_t i = 0; i < ref.size(); ++i) {
     const double s = face_separation(ref, i, other);
@@ -61,11 +65,11 @@ BestFace best_face(const Polygon& ref, const Polygon& other) {
 
 // Distance between two disjoint convex polygons: the closest points are a vertex of one and a
 // point on an edge of the other.
-double polygon_distance(const Polygon& p, const Polygon& q) {
+double polygon_distance(Points p, Points q) {
   double d = std::numeric_limits<double>::infinity();
   for (int pass = 0; pass < 2; ++pass) {
-    const Polygon& a = pass == 0 ? p : q;
-    const Polygon& b = pass == 0 ? q : p;
+    const Points a = pass == 0 ? p : q;
+    const Points b = pass == 0 ? q : p;
     for (const Vec2& v : a) {
       for (std::size_t i = 0; i < b.size(); ++i) d = std::min(d, point_segment_distance(v, b[i], b[next(b, i)]));
     }
@@ -77,10 +81,10 @@ double polygon_distance(const Polygon& p, const Polygon& q) {
 // where m·x − offset <= 0. A point outside by no more than kContactTolerance_m is kept where it is
 // (a corner touching the end of a face), and a crossing from inside to outside gets the point on
 // the line itself, so that the tolerance never moves a point.
-std::vector<Vec2> clip_segment(const std::vector<Vec2>& in, const Vec2& m, double offset) {
-  std::vector<Vec2> out;
-  std::vector<double> d;
-  for (const Vec2& p : in) d.push_back(m.dot(p) - offset);
+Segment clip_segment(const Segment& in, const Vec2& m, double offset) {
+  Segment out;
+  std::array<double, Segment::capacity()> d{};
+  for (std::size_t k = 0; k < in.size(); ++k) d[k] = m.dot(in[k]) - offset;
   for (std::size_t k = 0; k < in.size(); ++k) {
     if (d[k] <= kContactTolerance_m) out.push_back(in[k]);
   }
@@ -92,7 +96,7 @@ std::vector<Vec2> clip_segment(const std::vector<Vec2>& in, const Vec2& m, doubl
 
 // The contact points of face i of `ref` with `inc`, by Box2D's clipping (b2CollidePolygons) on the
 // bare polygons; see sim/contact.h.
-std::vector<Vec2> face_contact_points(const Polygon& ref, std::size_t i, const Polygon& inc) {
+Segment face_contact_points(Points ref, std::size_t i, Points inc) {
   const Vec2 a = ref[i], b = ref[next(ref, i)];
   const Vec2 t = (b - a).normalized();
   const Vec2 n(t.y(), -t.x());
@@ -106,10 +110,10 @@ std::vector<Vec2> face_contact_points(const Polygon& ref, std::size_t i, const P
       j = k;
     }
   }
-  std::vector<Vec2> segment = {inc[j], inc[next(inc, j)]};
+  Segment segment{inc[j], inc[next(inc, j)]};
   segment = clip_segment(segment, -t, -t.dot(a));
   segment = clip_segment(segment, t, t.dot(b));
-  std::vector<Vec2> points;
+  Segment points;
   for (const Vec2& p : segment) {
     const double s = n.dot(p - a);
     if (s > kContactTolerance_m) continue;
@@ -122,11 +126,12 @@ std::vector<Vec2> face_contact_points(const Polygon& ref, std::size_t i, const P
 
 // Sutherland–Hodgman (1974): the convex polygon `subject` clipped to each edge's inner half-plane of the
 // convex polygon `clip` (both in the Outline winding: inside is e × (x − a) >= 0).
-Polygon intersection(const Polygon& subject, const Polygon& clip) {
-  Polygon out = subject;
+Clipped intersection(Points subject, Points clip) {
+  Clipped out;
+  for (const Vec2& p : subject) out.push_back(p);
   for (std::size_t i = 0; i < clip.size() && !out.empty(); ++i) {
     const Vec2 a = clip[i], e = clip[next(clip, i)] - a;
-    const Polygon in = std::move(out);
+    const Clipped in = out;
     out.clear();
     for (std::size_t k = 0; k < in.size(); ++k) {
       const Vec2& p = in[k];
@@ -137,7 +142,7 @@ Polygon intersection(const Polygon& subject, const Polygon& clip) {
     }
   }
   // A vertex of one polygon on an edge of the other comes out twice.
-  Polygon unique;
+  Clipped unique;
   for (const Vec2& p : out) {
     if (unique.empty() || (unique.back() - p).norm() > kContactTolerance_m) unique.push_back(p);
   }
@@ -151,7 +156,7 @@ Polygon intersection(const Polygon& subject, const Polygon& clip) {
 // close in float, and turn a polygon it cannot hull into a 2 m square. m_radius keeps its default,
 // b2_polygonRadius.
 b2PolygonShape box2d_polygon(const vehicle::Outline& outline) {
-  const Polygon& v = outline.vertices_B_m;
+  const Points v = outline.vertices_B_m;
   b2PolygonShape shape;
   shape.m_count = static_cast<int32>(v.size());
   double area2 = 0;  // twice the area
@@ -215,8 +220,9 @@ ContactGeometry contact_geometry(const vehicle::Outline& outline_1, const Vec2& 
     g.status = ContactStatus::InvalidInput;
     return g;
   }
-  const Polygon p1 = vehicle::place(outline_1, r1_W, heading_1_rad);
-  const Polygon p2 = vehicle::place(outline_2, r2_W, heading_2_rad);
+  Placed p1, p2;
+  for (const Vec2& v : outline_1.vertices_B_m) p1.push_back(geom::point_to_W(v, r1_W, heading_1_rad));
+  for (const Vec2& v : outline_2.vertices_B_m) p2.push_back(geom::point_to_W(v, r2_W, heading_2_rad));
 
   // Exact separating-axis face, body 2 first so that ties go to it (Box2D's preference for A).
   const BestFace best_2 = best_face(p2, p1), best_1 = best_face(p1, p2);
@@ -229,13 +235,14 @@ ContactGeometry contact_geometry(const vehicle::Outline& outline_1, const Vec2& 
 
   // Contact normal and points of a reference face; false when the face has no contact point.
   auto use_face = [&](int body, std::size_t index) {
-    const Polygon& ref = body == 1 ? p1 : p2;
-    const Polygon& inc = body == 1 ? p2 : p1;
-    std::vector<Vec2> points = face_contact_points(ref, index, inc);
+    const Points ref = body == 1 ? Points(p1) : Points(p2);
+    const Points inc = body == 1 ? Points(p2) : Points(p1);
+    const Segment points = face_contact_points(ref, index, inc);
     if (points.empty()) return false;
     const Vec2 n = outward_normal(ref, index);
     g.normal_W = body == 2 ? n : Vec2(-n);
-    g.manifold_points_W = std::move(points);
+    g.manifold_points_W.clear();
+    for (const Vec2& p : points) g.manifold_points_W.push_back(p);
     return true;
   };
   const auto face = box2d_reference_face(outline_1, heading_1_rad, outline_2, r2_W - r1_W, heading_2_rad);
@@ -244,7 +251,12 @@ ContactGeometry contact_geometry(const vehicle::Outline& outline_1, const Vec2& 
     use_face(deepest_on_1 ? 1 : 2, deepest_on_1 ? best_1.index : best_2.index);
   }
 
-  g.overlap_W = g.overlapping ? intersection(p1, p2) : g.manifold_points_W;
+  g.overlap_W.clear();
+  if (g.overlapping) {
+    g.overlap_W = intersection(p1, p2);
+  } else {
+    for (const Vec2& p : g.manifold_points_W) g.overlap_W.push_back(p);
+  }
   return g;
 }
 

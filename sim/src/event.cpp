@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 
 #include "sim/contact.h"
@@ -34,9 +35,11 @@ struct FoundContact {
   Vec2 normal_W = Vec2::Zero();    // from the other body into `vehicle`
 };
 
+// The outlines of the secondary contacts: the vehicles' (from the impact's setup) and the road's
+// obstacles (the model's).
 struct Bodies {
-  vehicle::Outline outline[2];
-  std::vector<std::pair<std::string, vehicle::Outline>> obstacles;
+  const vehicle::Outline* outline[2] = {nullptr, nullptr};
+  const std::vector<std::pair<std::string, vehicle::Outline>>& obstacles;
   // The index in `obstacles` of the fixed object of the impact, or -1: the vehicle starts in
   // contact with it, so a contact counts only once they have been apart.
   int impact_object = -1;
@@ -61,14 +64,14 @@ std::optional<FoundContact> find_contact(const std::vector<VehicleRun>& runs, co
       const PathSample p = pose_at(runs[static_cast<std::size_t>(k)].trajectory, from - 1);
       for (std::size_t o = 0; o < b.obstacles.size(); ++o) {
         touching[o][static_cast<std::size_t>(k)] =
-            contact_geometry(b.outline[k], p.r_W_m, p.heading_rad, b.obstacles[o].second, Vec2::Zero(), 0.0).in_contact;
+            contact_geometry(*b.outline[k], p.r_W_m, p.heading_rad, b.obstacles[o].second, Vec2::Zero(), 0.0).in_contact;
       }
     }
   }
   for (std::size_t i = from; i < n; ++i) {
     const PathSample p[] = {pose_at(runs[0].trajectory, i), pose_at(runs[static_cast<std::size_t>(count - 1)].trajectory, i)};
     if (count == 2) {
-      const ContactGeometry g = contact_geometry(b.outline[0], p[0].r_W_m, p[0].heading_rad, b.outline[1], p[1].r_W_m, p[1].heading_rad);
+      const ContactGeometry g = contact_geometry(*b.outline[0], p[0].r_W_m, p[0].heading_rad, *b.outline[1], p[1].r_W_m, p[1].heading_rad);
       if (!g.in_contact) {
         apart = ever_apart = true;
       } else if (apart && g.normal_W) {
@@ -81,7 +84,7 @@ std::optional<FoundContact> find_contact(const std::vector<VehicleRun>& runs, co
       for (std::size_t o = 0; o < b.obstacles.size(); ++o) {
         // The obstacle is body 2 (its outline is already in W), so the normal points into the vehicle.
         const ContactGeometry h =
-            contact_geometry(b.outline[k], p[k].r_W_m, p[k].heading_rad, b.obstacles[o].second, Vec2::Zero(), 0.0);
+            contact_geometry(*b.outline[k], p[k].r_W_m, p[k].heading_rad, b.obstacles[o].second, Vec2::Zero(), 0.0);
         const bool began = h.in_contact && !touching[o][static_cast<std::size_t>(k)];
         touching[o][static_cast<std::size_t>(k)] = h.in_contact;
         if (began && h.normal_W) {
@@ -139,53 +142,88 @@ void continue_run(VehicleRun& run, std::size_t i, const Vec2& v_W, double yaw_ra
 
 }  // namespace
 
-EventResult simulate_event(const scenario::Scenario& s, const EventDef& def) {
-  EventResult out;
-  out.impact = run_impact_stage(s, impact_stage_defaults());
-  out.warnings = out.impact.warnings;
-  if (out.impact.result.status != ImpactStatus::Ok) return out;
-
-  // Trajectory to rest of each vehicle, from its post-impact state.
-  // With a fixed object only vehicle 1 moves on (the object is body 2 and stays where it is).
-  const int count = vehicle_count(out.impact);
-  const BodyState* pre[] = {&out.impact.input.state_1, &out.impact.input.state_2};
-  const BodyImpact* post[] = {&out.impact.result.body_1, &out.impact.result.body_2};
-  const scenario::VehicleSpec* vehicles[] = {out.impact.vehicle_1, out.impact.vehicle_2};
-  for (int k = 0; k < count; ++k) {
-    VehicleRun run;
-    run.vehicle = vehicles[k];
-    run.model = trajectory_model_of(s, *vehicles[k]);
-    const double psi = pre[k]->heading_rad;
-    const Vec2 v_B = geom::to_B(psi, post[k]->v_W_post_mps);
-    run.trajectory = simulate_trajectory(run.model, initial_state(pre[k]->r_W_m, psi, v_B, post[k]->yaw_rate_post_radps));
+EventModel make_event_model(const scenario::Scenario& s) {
+  EventModel m;
+  m.impact = make_impact_setup(s);
+  const scenario::VehicleSpec* vehicles[] = {m.impact.vehicle_1, m.impact.vehicle_2};
+  m.vehicle_count = m.impact.object != nullptr ? 1 : 2;
+  for (int k = 0; k < m.vehicle_count; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    m.trajectory[i] = trajectory_model_of(s, *vehicles[k]);
     for (const auto& r : s.evidence.rests) {
       if (r.vehicle == vehicles[k]->id) {
-        run.rest_evidence = &r;
+        m.rest_evidence[i] = &r;
         break;
       }
     }
-    out.vehicles.push_back(std::move(run));
   }
-
-  // Secondary contacts, by sampling both paths at their common output times.
-  Bodies bodies;
+  if (!m.impact.outline_1) {
+    m.no_contact_check_reason = m.impact.no_outline_reason;
+    return m;
+  }
   try {
-    for (int k = 0; k < count; ++k) bodies.outline[k] = vehicle::vehicle_outline(*vehicles[k]);
     if (s.road) {
       for (const auto& ob : s.road->obstacles) {
         // The object of the impact is added below, once (it may be this obstacle).
-        if (out.impact.object != nullptr && ob.name == out.impact.object->obstacle) continue;
-        bodies.obstacles.emplace_back(ob.name, vehicle::polygon_outline(ob.polygon_W_m, ob.where));
+        if (m.impact.object != nullptr && ob.name == m.impact.object->obstacle) continue;
+        m.obstacles.emplace_back(ob.name, vehicle::polygon_outline(ob.polygon_W_m, ob.where));
       }
     }
-    if (const scenario::FixedObjectSpec* obj = out.impact.object) {
-      bodies.impact_object = static_cast<int>(bodies.obstacles.size());
-      bodies.obstacles.emplace_back(obj->name, vehicle::polygon_outline(contact_polygon_W(*obj, out.impact.input.state_1.r_W_m), obj->where));
+    if (const scenario::FixedObjectSpec* obj = m.impact.object) {
+      m.impact_object = static_cast<int>(m.obstacles.size());
+      m.obstacles.emplace_back(obj->name, vehicle::polygon_outline(contact_polygon_W(*obj, m.impact.state_1.r_W_m), obj->where));
     }
   } catch (const InputError& e) {
-    out.warnings.push_back("secondary contacts were not checked: " + e.message());
-    return out;
+    m.obstacles.clear();
+    m.impact_object = -1;
+    m.no_contact_check_reason = e.message();
   }
+  return m;
+}
+
+EventResult simulate_event(const scenario::Scenario& s, const EventDef& def) { return simulate_event(make_event_model(s), def); }
+
+EventResult simulate_event(const EventModel& m, const EventDef& def) {
+  EventResult out;
+  simulate_event(m, def, out);
+  return out;
+}
+
+void simulate_event(const EventModel& m, const EventDef& def, EventResult& out) {
+  out.impact = run_impact_stage(m.impact, impact_stage_defaults());
+  out.warnings = out.impact.warnings;
+  out.vehicles.clear();
+  out.secondary_contact.reset();
+  out.resolved_contacts.clear();
+  if (out.impact.result.status != ImpactStatus::Ok) return;
+
+  // Trajectory to rest of each vehicle, from its post-impact state.
+  // With a fixed object only vehicle 1 moves on (the object is body 2 and stays where it is).
+  const int count = m.vehicle_count;
+  const BodyState* pre[] = {&out.impact.input.state_1, &out.impact.input.state_2};
+  const BodyImpact* post[] = {&out.impact.result.body_1, &out.impact.result.body_2};
+  const scenario::VehicleSpec* vehicles[] = {out.impact.vehicle_1, out.impact.vehicle_2};
+  out.vehicles.resize(static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    VehicleRun& run = out.vehicles[i];
+    run.vehicle = vehicles[k];
+    run.model = m.trajectory[i];
+    run.rest_evidence = m.rest_evidence[i];
+    const double psi = pre[k]->heading_rad;
+    const Vec2 v_B = geom::to_B(psi, post[k]->v_W_post_mps);
+    run.trajectory = simulate_trajectory(run.model, initial_state(pre[k]->r_W_m, psi, v_B, post[k]->yaw_rate_post_radps));
+  }
+  if (!def.check_secondary_contacts) return;
+  assert(m.trajectory[0].def.record_path && (count == 1 || m.trajectory[1].def.record_path) &&
+         "secondary contacts are found on the paths");
+
+  // Secondary contacts, by sampling both paths at their common output times.
+  if (!m.no_contact_check_reason.empty()) {
+    out.warnings.push_back("secondary contacts were not checked: " + m.no_contact_check_reason);
+    return;
+  }
+  const Bodies bodies{{&*m.impact.outline_1, count == 2 ? &*m.impact.outline_2 : nullptr}, m.obstacles, m.impact_object};
   std::size_t from = 0;
   bool apart = false, ever_apart = false;
   for (;;) {
@@ -232,7 +270,6 @@ EventResult simulate_event(const scenario::Scenario& s, const EventDef& def) {
     apart = false;
   }
   if (count == 2 && !ever_apart) out.warnings.push_back("the vehicles' outlines never separate after the impact");
-  return out;
 }
 
 }  // namespace crashfit::sim

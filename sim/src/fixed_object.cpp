@@ -141,7 +141,7 @@ ObjectContact object_contact(const vehicle::Outline& outline, const Vec2& r_W, d
       const ContactGeometry g = contact_geometry(outline, r_W, heading_rad, obstacle, Vec2::Zero(), 0.0);
       c.separation_m = g.separation_m;
       c.normal_W = g.normal_W;
-      c.overlap_W = g.overlap_W;
+      c.overlap_W.assign(g.overlap_W.begin(), g.overlap_W.end());
       break;
     }
   }

@@ -133,7 +133,9 @@ std::vector<DerivedName> derived_names(const optimizer::FitProblem& problem);
 bool derived_values(const optimizer::FitProblem& problem, const double* theta, double* out);
 
 // The log density of θ (log prior − ½ χ²), for the sampler and the tests.
+// The second form runs on a per-thread workspace (optimizer::make_workspace), as the sampler does.
 uncertainty::Evaluation log_posterior(const optimizer::FitProblem& problem, const double* theta);
+uncertainty::Evaluation log_posterior(const optimizer::FitProblem& problem, const double* theta, optimizer::Workspace& ws);
 
 // The sampler's target: the box of the bounds, the log density, the prior's sampler.
 uncertainty::Target posterior_target(const optimizer::FitProblem& problem);

@@ -56,6 +56,18 @@ struct FitProblem {
   std::vector<Target> targets;
   std::string variant;      // empty for the [fit] section as written, else the variant's name
   std::string description;  // the configuration's description ([fit] or the variant's), may be empty
+  // The event of `base`, validated once (sim::make_event_model), as an evaluation runs it: the
+  // paths are recorded only when a target needs them (path_point), and then the secondary
+  // contacts are not looked for either (no target reads them). It points into `base`, so a copy or
+  // a move of the problem builds it again for its own base.
+  sim::EventModel model;
+
+  FitProblem() = default;
+  FitProblem(const FitProblem& o);
+  FitProblem(FitProblem&& o) noexcept(false);
+  FitProblem& operator=(const FitProblem& o);
+  FitProblem& operator=(FitProblem&& o) noexcept(false);
+  ~FitProblem() = default;
 };
 
 // Checks the fit against the scenario and resolves what it refers to. Throws InputError (at the
@@ -80,6 +92,12 @@ FitProblem make_fit_problem(const scenario::Scenario& s, const scenario::FitSpec
 //   Steer: the wheel's steer = x (its mode kept).
 // Precondition: x.size() == problem.parameters.size().
 scenario::Scenario apply_parameters(const FitProblem& problem, const std::vector<double>& x);
+
+// The parameter values x (SI, in the order of problem.parameters) set on `model`, a copy of
+// problem.model: every field a parameter sets is first taken from problem.model again, then each
+// parameter sets it as apply_parameters() sets the scenario's (a test checks that the two give the
+// same event bit for bit). No allocation.
+void set_parameters(const FitProblem& problem, const double* x, sim::EventModel& model);
 
 // One scaled residual: (simulated − documented)/tolerance, or for a bound the distance outside
 // its limits over the tolerance (0 inside).
@@ -115,14 +133,33 @@ struct Evaluation {
 bool tolerances_known(const FitProblem& problem);
 
 // Simulates the event with x applied and evaluates every target. Never throws for a simulation
-// failure or an InputError of the simulated scenario (both are !ok with the message). `event`,
-// when given, receives the simulated event (valid when ok; it points into `scenario_out`, which
-// must then be given too and outlive it).
+// failure or an InputError of the simulated scenario (both are !ok with the message). Without
+// `scenario_out` and `event` it runs problem.model on a workspace of its own. With them it runs the
+// fitted scenario (apply_parameters) as `crashfit simulate` does, paths and secondary contacts
+// included, for the reports: `event` receives the simulated event (valid when ok; it points into
+// `scenario_out`, which must then be given too and outlive it). The objective is the same.
 Evaluation evaluate(const FitProblem& problem, const std::vector<double>& x, scenario::Scenario* scenario_out = nullptr,
                     sim::EventResult* event = nullptr);
 
 // The residuals of the targets on a simulated event (the part of evaluate() after the simulation).
+// The second form writes into `out`, reusing its storage.
 Evaluation evaluate_targets(const FitProblem& problem, const sim::EventResult& e);
+void evaluate_targets(const FitProblem& problem, const sim::EventResult& e, Evaluation& out);
+
+// Per-thread scratch of an evaluation: a copy of problem.model whose parameter fields each
+// evaluation sets, and the event and the evaluation it writes in place. After the first
+// evaluation on a workspace, an evaluation that does not fail allocates nothing (without path
+// targets; a path is a vector of samples).
+struct Workspace {
+  sim::EventModel model;
+  sim::EventResult event;
+  Evaluation evaluation;
+};
+Workspace make_workspace(const FitProblem& problem);
+
+// evaluate() on a workspace: x has problem.parameters.size() values; the result is ws.evaluation.
+// The same Evaluation as evaluate(problem, x) bit for bit.
+const Evaluation& evaluate(const FitProblem& problem, const double* x, Workspace& ws);
 
 // The initial values of the parameters, SI.
 std::vector<double> initial_values(const FitProblem& problem);

@@ -48,8 +48,8 @@
 //    because the nearest boundary point of a convex polygon (the Minkowski difference) from a point
 //    inside lies within the nearest face. `normal_from_box2d` says which was used.
 #include <optional>
-#include <vector>
 
+#include "geom/point_list.h"
 #include "vehicle/outline.h"
 
 namespace crashfit::sim {
@@ -60,6 +60,12 @@ using geom::Vec2;
 // they overlap. 1 nm: far above the double rounding of vehicle coordinates (about 1e-16 of the
 // coordinates, 1e-13 m at 1 km from the origin) and far below any measured length.
 inline constexpr double kContactTolerance_m = 1e-9;
+
+// The capacity of an overlap region's list. The intersection of two convex outlines has at most
+// 2·kMaxOutlineVertices vertices, but Sutherland–Hodgman's intermediate lists repeat a vertex that
+// lies on a clip line (up to three times), so the lists hold four times that. Kept in place, so
+// that a contact check allocates nothing.
+inline constexpr std::size_t kMaxOverlapPoints = 8 * vehicle::kMaxOutlineVertices;
 
 enum class ContactStatus {
   Ok,
@@ -78,11 +84,11 @@ struct ContactGeometry {
   std::optional<Vec2> normal_W;
   bool normal_from_box2d = false;  // the reference face is Box2D's (true) or the exact fallback
   // One or two contact points in W (mid-points, see the file comment); empty when not in contact.
-  std::vector<Vec2> manifold_points_W;
+  geom::PointList<2> manifold_points_W;
   // The region common to both outlines in W: the intersection polygon (convex, in the Outline
   // winding) when overlapping, the contact points (a segment or a point) when touching, empty
   // otherwise.
-  std::vector<Vec2> overlap_W;
+  geom::PointList<kMaxOverlapPoints> overlap_W;
 };
 
 // The contact geometry of outline 1 with its CG at r1_W and heading ψ1, and outline 2 at r2_W, ψ2

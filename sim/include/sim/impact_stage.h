@@ -8,6 +8,7 @@
 #include "scenario/scenario.h"
 #include "sim/impulse.h"
 #include "vehicle/inertia.h"
+#include "vehicle/outline.h"
 
 namespace crashfit::sim {
 
@@ -54,6 +55,51 @@ struct ImpactStageDef {
 // one a mistyped position, heading or centroid. ImpactStageDef{} == impact_stage_defaults().
 ImpactStageDef impact_stage_defaults();
 
+// The [impact] of a scenario, validated once (make_impact_setup): what the stage reads of it, as
+// plain data in SI, so that a fit or a sampler can set the fields a parameter changes (the
+// motions' speeds and headings, r_1P, the normal, restitution, friction, the yaw inertias) and run
+// the stage again without the scenario. The pointers are into the scenario, which must outlive the
+// model; the stage reads only their ids and names (for messages) through them.
+struct ImpactSetup {
+  const scenario::VehicleSpec* vehicle_1 = nullptr;
+  const scenario::VehicleSpec* vehicle_2 = nullptr;  // nullptr for an impact with a fixed object
+  const scenario::FixedObjectSpec* object = nullptr;
+  // [impact.motion_k]: position, heading, velocity and yaw rate just before the impact. Vehicle 2's
+  // position is used only when position_2_given; otherwise it is placed so that its impulse
+  // centroid meets vehicle 1's.
+  BodyState state_1;
+  BodyState state_2;
+  bool position_2_given = false;
+  Vec2 r_1P_m = Vec2::Zero();  // impulse centroids, each in its vehicle's frame B, from its CG
+  Vec2 r_2P_m = Vec2::Zero();
+  bool centroid_1_given = true;            // with an object: else the outline's overlap gives the point
+  std::optional<double> normal_in_1_rad;   // impact.normal in vehicle 1's frame; else the outlines give it
+  vehicle::YawInertia inertia_1;
+  vehicle::YawInertia inertia_2;
+  ImpactSpec def;  // the impulse model's choices
+  // The undeformed outlines, built once. With two vehicles they are optional (the checks against
+  // them are then skipped with a warning naming no_outline_reason); with an object outline_1 is
+  // required.
+  std::optional<vehicle::Outline> outline_1;
+  std::optional<vehicle::Outline> outline_2;
+  std::string no_outline_reason;
+  // For messages: the scenario's file, the lines of [impact] and [impact.motion_1], its display units.
+  std::string file;
+  int impact_line = 0;
+  int motion_1_line = 0;
+  units::DisplaySystem display = units::DisplaySystem::US;
+};
+
+// Validates the scenario's [impact] (the model, friction, the motions, the vehicles' outlines with
+// an object) and returns its model. Throws InputError for what is missing, as run_impact_stage does.
+ImpactSetup make_impact_setup(const scenario::Scenario& s);
+
+// The stage from its model: pre-impact state, the checks against the outlines, the contact plane,
+// and the impulse. Throws InputError for an impact point outside vehicle 1's outline and outlines
+// that do not touch (a fit's parameters can move them so: the fit counts it as a failed evaluation).
+ImpactStage run_impact_stage(const ImpactSetup& model, const ImpactStageDef& def);
+
+// run_impact_stage(make_impact_setup(s), def).
 // Throws InputError when the scenario lacks what the impulse model needs (model, friction,
 // motions, a normal or outlines to derive it), places the impact point outside vehicle 1's outline,
 // or places outlines that do not touch. Messages give lengths in the scenario's display units. A physical refusal of the solver (not closing, tensile, energy gain) is the result's
