@@ -4,8 +4,9 @@
 // - the baseline: the same event simulated from its scenario, the parameters applied once before
 //   (sim::simulate_event: impulse and both trajectories to rest), the part of an evaluation that
 //   is physics;
-// - one log-posterior evaluation: the parameters applied to a copy of the scenario, the event
-//   simulated, every target's residual (what the sampler calls ~10^5 times);
+// - one log-posterior evaluation as the sampler makes it: the parameters set on the thread's
+//   workspace (its copy of the event model), the event simulated without paths, every target's
+//   residual (what the sampler calls ~10^5 times);
 // - the derived quantities of one draw (the impulse stage only), which the summary computes for
 //   every stored draw.
 // The ratio of the second to the first is the pipeline's overhead over the physics.
@@ -37,8 +38,9 @@ void BM_LogPosterior(benchmark::State& state) {
   const scenario::Scenario s = test::iptm_scenario();
   const optimizer::FitProblem p = optimizer::make_fit_problem(s, optimizer::fit_configuration(s, ""));
   const std::vector<double> x = optimizer::initial_values(p);
+  optimizer::Workspace ws = optimizer::make_workspace(p);
   for (auto _ : state) {
-    uncertainty::Evaluation ev = inference::log_posterior(p, x.data());
+    uncertainty::Evaluation ev = inference::log_posterior(p, x.data(), ws);
     benchmark::DoNotOptimize(ev);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));

@@ -18,8 +18,12 @@
 //   - BM_Cvode_IptmChevyBundledToRest: the Chevy with the bundled wheels (free, right rear locked);
 //   - BM_Cvode_IptmBothToRest: the Chevy and the Buick with the bundled wheels, the trajectories
 //     of one event evaluation;
-//   - BM_SimulateEvent_Iptm: one whole event evaluation (sim::simulate_event: the impulse stage,
-//     both trajectories, the secondary-contact check), issue 14's goal <= 150 us.
+//   - BM_SimulateEvent_Iptm: one whole event from the scenario as `crashfit simulate` runs it
+//     (sim::simulate_event: validation into the event model, the impulse stage, both trajectories
+//     with their paths, the secondary-contact check);
+//   - BM_SimulateEventModel_Iptm: the event as an evaluation of the fit runs it: the event model
+//     validated once, simulated in place without paths or secondary contacts, issue 14's goal
+//     <= 150 us. Its `x_trajectories` is its median over the two trajectories without their paths.
 // Each prints, from the calibration of this run: `rhs` and `steps` per run; `x_rhs`, its median
 // time over (RHS evaluations x the median time of one RHS evaluation of the same model), the limit
 // issue 14 measures CVODE against; `err_m` and `err_deg`, the rest pose's distance from the same
@@ -384,7 +388,23 @@ IptmFigures figures(const char* name, std::initializer_list<const IptmRun*> runs
 struct IptmCalibration {
   IptmFigures locked, bundled, both;
   double event_us = 0.0, event_err_m = 0.0, event_err_deg = 0.0;
+  double model_us = 0.0;  // the event model, as an evaluation runs it
 };
+
+// The bundled event as the fit evaluates it: its model without paths, no secondary contacts.
+struct IptmEventModel {
+  sim::EventModel model;
+  sim::EventDef def;
+};
+const IptmEventModel& iptm_event_model() {
+  static const IptmEventModel m = [] {
+    IptmEventModel m{sim::make_event_model(iptm().s), sim::event_defaults()};
+    for (auto& t : m.model.trajectory) t.def.record_path = false;
+    m.def.check_secondary_contacts = false;
+    return m;
+  }();
+  return m;
+}
 
 const IptmCalibration& iptm_calibration() {
   static const IptmCalibration c = [] {
@@ -407,6 +427,12 @@ const IptmCalibration& iptm_calibration() {
     std::printf("calibration: IPTM event (simulate_event): median %.1f us = %.2f x its two trajectories; rest "
                 "poses against rtol = atol = 1e-10: %.2e m, %.2e deg\n",
                 c.event_us, c.event_us / c.both.us, c.event_err_m, c.event_err_deg);
+    const IptmEventModel& m = iptm_event_model();
+    sim::EventResult out;
+    c.model_us = median_us([&] { sim::simulate_event(m.model, m.def, out); benchmark::DoNotOptimize(out); }, 201);
+    std::printf("calibration: IPTM event model, as an evaluation runs it: median %.1f us = %.2f x its two trajectories "
+                "without paths (issue 14: <= 150 us)\n",
+                c.model_us, c.model_us / c.both.no_path_us);
     return c;
   }();
   return c;
@@ -456,5 +482,19 @@ void BM_SimulateEvent_Iptm(benchmark::State& state) {
   state.counters["err_deg"] = c.event_err_deg;
 }
 BENCHMARK(BM_SimulateEvent_Iptm)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+void BM_SimulateEventModel_Iptm(benchmark::State& state) {
+  const IptmCalibration& c = iptm_calibration();
+  const IptmEventModel& m = iptm_event_model();
+  sim::EventResult out;
+  for (auto _ : state) {
+    sim::simulate_event(m.model, m.def, out);
+    benchmark::DoNotOptimize(out);
+  }
+  state.counters["x_trajectories"] = c.model_us / c.both.no_path_us;
+  state.counters["err_m"] = c.event_err_m;
+  state.counters["err_deg"] = c.event_err_deg;
+}
+BENCHMARK(BM_SimulateEventModel_Iptm)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace

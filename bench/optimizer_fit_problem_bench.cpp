@@ -1,0 +1,81 @@
+// One evaluation of the IPTM 2018 test 3 fit (optimizer/fit_problem.h) at the bundled [fit]'s
+// initial values, as the search and the profiles make it ~6000 times a fit: the parameters set on
+// a workspace's copy of the event model, the event simulated in place without paths or secondary
+// contacts, the targets' residuals. Issue 14's goal: <= 150 us. Beside it, from the same run:
+//   - `x_event`: its median over that of the event model alone (sim::simulate_event on the same
+//     model, parameters already set), the overhead of setting the parameters and the residuals;
+//   - the same evaluation from the fitted scenario (apply_parameters: a copy of the scenario and
+//     the whole validation for every evaluation, as the fit did before the event model),
+//     BM_FitEvaluation_FromScenario, for what building the model once saves.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "optimizer/fit.h"
+#include "optimizer/fit_problem.h"
+#include "tests/support/iptm.h"
+
+namespace {
+
+using namespace crashfit;
+
+template <class F>
+double median_us(F&& f, int runs) {
+  std::vector<double> times;
+  for (int i = 0; i < runs; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::nth_element(times.begin(), times.begin() + runs / 2, times.end());
+  return times[runs / 2];
+}
+
+struct Fixture {
+  scenario::Scenario s = test::iptm_scenario();
+  optimizer::FitProblem p = optimizer::make_fit_problem(s, optimizer::fit_configuration(s, ""));
+  std::vector<double> x = optimizer::initial_values(p);
+  double evaluation_us = 0.0, event_us = 0.0, scenario_us = 0.0;
+};
+
+const Fixture& fixture() {
+  static const Fixture f = [] {
+    Fixture f;
+    optimizer::Workspace ws = optimizer::make_workspace(f.p);
+    f.evaluation_us = median_us([&] { benchmark::DoNotOptimize(optimizer::evaluate(f.p, f.x.data(), ws)); }, 201);
+    optimizer::set_parameters(f.p, f.x.data(), ws.model);
+    sim::EventDef def = sim::event_defaults();
+    def.check_secondary_contacts = false;
+    f.event_us = median_us([&] { sim::simulate_event(ws.model, def, ws.event); benchmark::DoNotOptimize(ws.event); }, 201);
+    scenario::Scenario fitted;
+    sim::EventResult e;
+    f.scenario_us = median_us([&] { benchmark::DoNotOptimize(optimizer::evaluate(f.p, f.x, &fitted, &e)); }, 101);
+    std::printf("calibration: IPTM fit evaluation: median %.1f us (issue 14: <= 150 us) = %.3f x the event model alone "
+                "(%.1f us); from the fitted scenario instead (copy, validation, paths, contacts): %.1f us (%.2f x)\n",
+                f.evaluation_us, f.evaluation_us / f.event_us, f.event_us, f.scenario_us, f.scenario_us / f.evaluation_us);
+    return f;
+  }();
+  return f;
+}
+
+void BM_FitEvaluation_Iptm(benchmark::State& state) {
+  const Fixture& f = fixture();
+  optimizer::Workspace ws = optimizer::make_workspace(f.p);
+  for (auto _ : state) benchmark::DoNotOptimize(optimizer::evaluate(f.p, f.x.data(), ws));
+  state.counters["x_event"] = f.evaluation_us / f.event_us;
+  state.counters["x_from_scenario"] = f.scenario_us / f.evaluation_us;
+}
+BENCHMARK(BM_FitEvaluation_Iptm)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+
+void BM_FitEvaluation_FromScenario(benchmark::State& state) {
+  const Fixture& f = fixture();
+  scenario::Scenario fitted;
+  sim::EventResult e;
+  for (auto _ : state) benchmark::DoNotOptimize(optimizer::evaluate(f.p, f.x, &fitted, &e));
+}
+BENCHMARK(BM_FitEvaluation_FromScenario)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
