@@ -333,6 +333,37 @@ TEST(Fit, Deterministic) {
   }
 }
 
+// The profiles run in parallel (FitOptions::threads), each parameter's on its own workspace: one
+// thread and two give the same profiles bit for bit, re-optimised points and evaluation counts
+// included.
+TEST(Fit, ProfilesAreTheSameForAnyThreadCount) {
+  const Synthetic c = make_case(scenario::Side::Right, -1.5, -90 * kDeg, -90 * kDeg, Vec2(84.56 * kIn, 0.3), 8.0, 27.0);
+  scenario::FitSpec f = synthetic_fit(c);
+  f.max_evaluations = 200;
+  f.profile = scenario::FitProfileMode::Reoptimize;
+  const FitProblem p = make_fit_problem(c.s, f);
+  FitOptions o = fit_options(f);
+  o.threads = 1;
+  const FitResult one = run_fit(p, o);
+  o.threads = 2;
+  const FitResult two = run_fit(p, o);
+  ASSERT_GE(one.profiles.size(), 2u);
+  ASSERT_EQ(one.profiles.size(), two.profiles.size());
+  EXPECT_EQ(one.profile_evaluations, two.profile_evaluations);
+  EXPECT_EQ(one.profile_failed_evaluations, two.profile_failed_evaluations);
+  for (std::size_t i = 0; i < one.profiles.size(); ++i) {
+    const Profile &a = one.profiles[i], &b = two.profiles[i];
+    EXPECT_EQ(a.lower, b.lower) << i;
+    EXPECT_EQ(a.upper, b.upper) << i;
+    EXPECT_EQ(a.evaluations, b.evaluations) << i;
+    ASSERT_EQ(a.points.size(), b.points.size()) << i;
+    for (std::size_t k = 0; k < a.points.size(); ++k) {
+      EXPECT_EQ(a.points[k].value, b.points[k].value) << i << " " << k;
+      EXPECT_EQ(a.points[k].objective, b.points[k].objective) << i << " " << k;
+    }
+  }
+}
+
 // The evaluation budget is respected by both stages together, and the trace records every
 // evaluation with a best-so-far that never increases.
 TEST(Fit, BudgetAndTrace) {

@@ -1,4 +1,4 @@
-// crashfit fit SCENARIO [--variant NAME] [--units us|si] [--json] [--out DIR]
+// crashfit fit SCENARIO [--variant NAME] [--threads T] [--units us|si] [--json] [--out DIR]
 #include <memory>
 #include <string_view>
 
@@ -15,6 +15,7 @@ namespace {
 
 struct FitCommandOptions : ScenarioOptions {
   std::string variant;
+  unsigned threads = 0;
 };
 
 int run_fit_command(const FitCommandOptions& o, std::ostream& out, std::ostream& err) {
@@ -29,7 +30,9 @@ int run_fit_command(const FitCommandOptions& o, std::ostream& out, std::ostream&
           << budget << (profiles ? "" : " evaluations") << "   " << std::flush;
     };
   }
-  const optimizer::FitResult r = optimizer::run_fit(problem, optimizer::fit_options(def), progress);
+  optimizer::FitOptions options = optimizer::fit_options(def);
+  options.threads = o.threads;
+  const optimizer::FitResult r = optimizer::run_fit(problem, options, progress);
   if (progress) err << "\r\033[K" << std::flush;  // the progress line gives way to the results
 
   // The fitted event, simulated once more for the cross-check and the plan view.
@@ -65,6 +68,9 @@ Command add_fit_command(CLI::App& parent) {
       "fit", "Fit the event to the evidence ([fit]: free parameters, targets) with NLopt, and cross-check Δv with the EDRs");
   cmd->add_option("scenario", o->scenario, "Scenario file (TOML) with a [fit] section")->required();
   cmd->add_option("--variant", o->variant, "Run the [fit.variants.NAME] configuration: [fit] with its parameters and targets added");
+  cmd->add_option("--threads", o->threads,
+                  "Worker threads of the profiles (default: all cores); the result does not depend on it")
+      ->check(CLI::Range(1u, 4096u));
   add_units_and_vehicles_options(*cmd, *o);
   cmd->add_option("--out", o->out_dir, "Write fit.svg (the convergence trace) and plan.svg (the fitted event) into this directory");
   add_json_flag(*cmd, o->json);

@@ -1,11 +1,15 @@
 #include "optimizer/fit.h"
 
 #include <algorithm>
+#include <mutex>
 #include <optional>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <nlopt.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include "geom/special_functions.h"
 
@@ -406,12 +410,28 @@ FitResult run_fit(const FitProblem& p, const FitOptions& o, const FitProgress& p
   // The profiles re-run the local stage, so they are skipped when NLopt failed.
   if (o.profile != FitProfileMode::None && r.best.ok && r.solver_failure.empty()) {
     const auto tp = Clock::now();
+    r.profiles.resize(n);
+    std::vector<int> failed(n, 0);
+    std::mutex progress_mutex;
+    int done = 0;
+    if (progress) progress("profiles", 0, static_cast<int>(n));
+    const int threads = o.threads > 0 ? static_cast<int>(o.threads) : tbb::this_task_arena::max_concurrency();
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+          r.profiles[i] = profile_parameter(p, o, u_best, obj.best, i, failed[i]);
+          if (progress) {
+            const std::lock_guard<std::mutex> lock(progress_mutex);
+            progress("profiles", ++done, static_cast<int>(n));
+          }
+        }
+      });
+    });
     for (std::size_t i = 0; i < n; ++i) {
-      if (progress) progress("profiles", static_cast<int>(i), static_cast<int>(n));
-      r.profiles.push_back(profile_parameter(p, o, u_best, obj.best, i, r.profile_failed_evaluations));
-      r.profile_evaluations += r.profiles.back().evaluations;
+      r.profile_evaluations += r.profiles[i].evaluations;
+      r.profile_failed_evaluations += failed[i];
     }
-    if (progress) progress("profiles", static_cast<int>(n), static_cast<int>(n));
     r.profile_wall_s = seconds_since(tp);
   }
   return r;

@@ -52,6 +52,7 @@ struct FitOptions {
   double flat_rise = 1.0 / 16.0;
   double inconsistent_residual = 3.0;
   double inconsistent_probability = 1e-3;
+  unsigned threads = 0;
 };
 
 // The defaults, each with its unit and reason:
@@ -101,6 +102,10 @@ struct FitOptions {
 //     the likelihood weighting does, uncertainty/cuts.h), a fit that agrees with its evidence
 //     gives either in under 0.3 % of cases; FitQuality then says the fit does not reproduce the
 //     evidence, and the CLI exits 1.
+//   threads = 0 (every core): the profiles run in parallel, one parameter per task, each with its
+//     own workspace (the search itself is sequential: each NLopt step needs the one before). A
+//     profile does not depend on the others or on the thread it runs on, so the result is the same
+//     bit for bit for any count.
 // The in-class values are these defaults, and fit_options_defaults() returns FitOptions{}.
 FitOptions fit_options_defaults();
 
