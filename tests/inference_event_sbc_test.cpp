@@ -67,17 +67,16 @@ std::uint64_t replications() {
   return n != nullptr ? std::strtoull(n, nullptr, 10) : 12;
 }
 
-// Disabled in CI for its time, not a known failure: each replication runs until every bulk and
-// tail ESS reaches 200 (10-20 s here), so even N = 12 would take minutes. tools/validate-posterior.sh
-// runs it with --gtest_also_run_disabled_tests (docs/validation.md: N = 40 passes). With a fixed
-// 300 stored steps instead, a third of the replications had too few independent draws.
-TEST(EventSbc, DISABLED_TheTboneRanksAreUniformAndTheIntervalsCover) {
+// The calibration with N replications and B bins of the ranks: at most a tenth of the replications
+// may fail, and every parameter's ranks must be uniform (χ², p > 0.01) and its 50 % and 90 %
+// coverage within the binomial 99 % band of N.
+void check_tbone_calibration(std::uint64_t replications, std::size_t bins) {
   const optimizer::FitProblem p = tbone();
   EventSbcDef def;
   def.sbc.seed = 15;
-  def.sbc.replications = replications();
+  def.sbc.replications = replications;
   def.sbc.draws = 99;
-  def.sbc.bins = def.sbc.replications >= 100 ? 20 : 5;  // at least 4 expected ranks per bin
+  def.sbc.bins = bins;
   def.posterior = posterior_defaults();
   // 4 ensembles × 8 walkers, 600 warm-up steps, then sampling until every bulk and tail ESS reaches
   // 200 (at most 1500 stored steps): a long run of this posterior (1000 + 2000 steps) measured
@@ -102,6 +101,26 @@ TEST(EventSbc, DISABLED_TheTboneRanksAreUniformAndTheIntervalsCover) {
     EXPECT_TRUE(q.uniform()) << r.names[i] << " p = " << q.p_value;
     EXPECT_TRUE(q.covered()) << r.names[i] << " 50 %: " << q.coverage_50 << ", 90 %: " << q.coverage_90;
   }
+}
+
+// The calibration at CI's small N: 10 replications (95 s on 2 cores), the ranks in 2 bins (5
+// expected in each). It catches only a gross miscalibration: 10 ranks in one half (p = 0.002), a
+// 50 % interval that covers none or all of the 10 truths, or a 90 % interval that covers 6 or fewer
+// (the normal approximation's 99 % band is [0.656, 1.144]); a posterior whose σ is half the
+// truth's covers its 90 % interval about 60 % of the time. Measured: 1 and 9 ranks in the halves
+// for the speed and the friction (p = 0.011, near the limit: the two lie on one ridge, v²/μ, so
+// they move together), 4 and 6 for the offset; 90 % coverage 1.0, 1.0, 0.9. These are the first
+// 10 replications of the validation script's N = 200 (the test below; docs/validation.md).
+TEST(EventSbc, TheTboneCalibratesAtCisSmallN) { check_tbone_calibration(10, 2); }
+
+// N from CRASHFIT_SBC_REPLICATIONS (default 12), 20 bins from N = 100 (5 below). Disabled in CI for
+// its time: each replication runs until every bulk and tail ESS reaches 200 (8-20 s here).
+// tools/validate-posterior.sh runs it with --gtest_also_run_disabled_tests at N = 200
+// (docs/validation.md). With a fixed 300 stored steps instead, a third of the replications had too
+// few independent draws.
+TEST(EventSbc, DISABLED_TheTboneRanksAreUniformAndTheIntervalsCover) {
+  const std::uint64_t n = replications();
+  check_tbone_calibration(n, n >= 100 ? 20 : 5);  // at least 4 expected ranks per bin
 }
 
 TEST(EventSbc, SyntheticEvidenceAtTheTruthHasTheLikelihoodsSpread) {
