@@ -52,8 +52,9 @@ void BM_DerivedValues(benchmark::State& state) {
   const optimizer::FitProblem p = optimizer::make_fit_problem(s, optimizer::fit_configuration(s, ""));
   const std::vector<double> x = optimizer::initial_values(p);
   std::vector<double> out(inference::derived_names(p).size());
+  optimizer::Workspace ws = optimizer::make_workspace(p);
   for (auto _ : state) {
-    const bool ok = inference::derived_values(p, x.data(), out.data());
+    const bool ok = inference::derived_values(p, x.data(), out.data(), ws);
     benchmark::DoNotOptimize(ok);
     benchmark::DoNotOptimize(out.data());
   }

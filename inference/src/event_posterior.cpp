@@ -1,5 +1,6 @@
 #include "inference/event_posterior.h"
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -91,6 +92,15 @@ void parallel_indices(std::size_t n, unsigned threads, F&& f) {
   arena.execute([&] { tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) { f(i); }); });
 }
 
+// The derived quantities of the draws theta(i), i in [0, n), into out + i·m, each thread on its own
+// workspace; ok[i] says whether the impact stage succeeded.
+template <class Theta>
+void parallel_derived(const optimizer::FitProblem& p, std::size_t n, unsigned threads, Theta&& theta, double* out,
+                      std::size_t m, std::vector<char>& ok) {
+  tbb::enumerable_thread_specific<optimizer::Workspace> workspaces([&p] { return optimizer::make_workspace(p); });
+  parallel_indices(n, threads, [&](std::size_t i) { ok[i] = derived_values(p, theta(i), out + i * m, workspaces.local()) ? 1 : 0; });
+}
+
 // Every stored draw of the part, in chain-layout order (ensemble, step, walker).
 std::vector<const double*> draw_pointers(const uncertainty::PosteriorPart& part) {
   const std::size_t d = uncertainty::dimension(part);
@@ -126,11 +136,16 @@ std::vector<DerivedName> derived_names(const optimizer::FitProblem& p) {
 }
 
 bool derived_values(const optimizer::FitProblem& p, const double* theta, double* out) {
+  optimizer::Workspace ws = optimizer::make_workspace(p);
+  return derived_values(p, theta, out, ws);
+}
+
+bool derived_values(const optimizer::FitProblem& p, const double* theta, double* out, optimizer::Workspace& ws) {
   const std::size_t m = derived_names(p).size();
   std::fill(out, out + m, kNaN);
   try {
-    const scenario::Scenario s = optimizer::apply_parameters(p, std::vector<double>(theta, theta + p.parameters.size()));
-    const sim::ImpactStage st = sim::run_impact_stage(s, sim::impact_stage_defaults());
+    optimizer::set_parameters(p, theta, ws.model);
+    const sim::ImpactStage st = sim::run_impact_stage(ws.model.impact, sim::impact_stage_defaults());
     if (st.result.status != sim::ImpactStatus::Ok) return false;
     const sim::BodyState* pre[] = {&st.input.state_1, &st.input.state_2};
     const sim::BodyImpact* post[] = {&st.result.body_1, &st.result.body_2};
@@ -293,9 +308,8 @@ EventPosterior summarise_event_posterior(const optimizer::FitProblem& p, const P
     uncertainty::Stream g(uncertainty::stream_key(part.seed, kPriorDomain, n, 0));
     for (std::size_t i = 0; i < d; ++i) prior_theta[n * d + i] = sample_prior_of(p.parameters[i], g);
   }
-  parallel_indices(def.prior_draws, threads, [&](std::size_t n) {
-    prior_ok[n] = derived_values(p, &prior_theta[n * d], &prior_derived[n * m]) ? 1 : 0;
-  });
+  parallel_derived(p, def.prior_draws, threads, [&](std::size_t n) { return &prior_theta[n * d]; }, prior_derived.data(), m,
+                   prior_ok);
   const auto prior_interval = [&](const std::vector<double>& values, std::size_t stride, std::size_t j, bool needs_ok) {
     std::vector<double> v;
     for (std::size_t n = 0; n < def.prior_draws; ++n)
@@ -321,7 +335,7 @@ EventPosterior summarise_event_posterior(const optimizer::FitProblem& p, const P
   const std::size_t S = draws.size();
   std::vector<double> derived(S * m);
   std::vector<char> derived_ok(S, 0);
-  parallel_indices(S, threads, [&](std::size_t k) { derived_ok[k] = derived_values(p, draws[k], &derived[k * m]) ? 1 : 0; });
+  parallel_derived(p, S, threads, [&](std::size_t k) { return draws[k]; }, derived.data(), m, derived_ok);
   const bool all_ok = std::all_of(derived_ok.begin(), derived_ok.end(), [](char c) { return c != 0; });
   std::vector<std::vector<double>> columns(m, std::vector<double>(S));
   for (std::size_t j = 0; j < m; ++j) {

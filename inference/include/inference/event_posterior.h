@@ -130,7 +130,9 @@ std::vector<DerivedName> derived_names(const optimizer::FitProblem& problem);
 
 // The derived quantities of θ (impulse stage only), into out[0 .. derived_names().size()); false
 // when the impact stage fails for θ (out then NaN).
+// The second form runs on a per-thread workspace (optimizer::make_workspace).
 bool derived_values(const optimizer::FitProblem& problem, const double* theta, double* out);
+bool derived_values(const optimizer::FitProblem& problem, const double* theta, double* out, optimizer::Workspace& ws);
 
 // The log density of θ (log prior − ½ χ²), for the sampler and the tests.
 // The second form runs on a per-thread workspace (optimizer::make_workspace), as the sampler does.
