@@ -117,6 +117,14 @@ TEST(FitProblem, SetParametersGivesTheEventOfTheFittedScenario) {
   off.crush = "contact damage only";
   f.parameters.push_back(off);
   f.targets.push_back(test::impact_point_target("chevy", "contact damage only", 1 * kIn));
+  // A target on the Buick's motion after the impact, so that its trajectory runs too.
+  scenario::FitTargetSpec buick_path;
+  buick_path.kind = FitTargetKind::Bound;
+  buick_path.vehicle = "buick";
+  buick_path.quantity = scenario::FitBoundQuantity::PathLength;
+  buick_path.upper = 30 * kFt;
+  buick_path.tolerance = 1 * kFt;
+  f.targets.push_back(buick_path);
   const FitProblem p = make_fit_problem(s, f);
   const std::vector<std::vector<double>> points = {
       {25 * kMph, -85 * kDeg, -95 * kDeg, 0.2, 0.5, 0.72, 0.4, -0.1, 0.05, 2400.0, 3000.0, 0.05},
@@ -149,6 +157,26 @@ TEST(FitProblem, SetParametersGivesTheEventOfTheFittedScenario) {
       }
     }
   }
+}
+
+// An evaluation runs only the trajectories its targets read: with targets on the Chevy's rest and
+// the impact point, the Buick's trajectory is skipped, and the objective is that of the whole event.
+TEST(FitProblem, AnEvaluationSkipsTheTrajectoriesNoTargetReads) {
+  const auto s = iptm();
+  scenario::FitSpec f = speed_fit();
+  f.targets.push_back(test::impact_point_target("chevy", "contact damage only", 1 * kIn));
+  const FitProblem p = make_fit_problem(s, f);
+  Workspace ws = make_workspace(p);
+  const double x[] = {27 * kMph};
+  const Evaluation& ev = evaluate(p, x, ws);
+  ASSERT_TRUE(ev.ok) << ev.failure;
+  ASSERT_EQ(ws.event.vehicles.size(), 2u);
+  EXPECT_TRUE(ws.event.vehicles[0].simulated);   // the Chevy: its rest is a target
+  EXPECT_FALSE(ws.event.vehicles[1].simulated);  // the Buick
+  EXPECT_EQ(ws.event.vehicles[1].trajectory.steps, 0);
+  const sim::EventResult full = sim::simulate_event(apply_parameters(p, {27 * kMph}));
+  EXPECT_GT(full.vehicles[1].trajectory.steps, 0);
+  EXPECT_EQ(ev.objective, evaluate_targets(p, full).objective);
 }
 
 // One evaluation on a workspace after the first allocates nothing, as a Monte Carlo trial: the

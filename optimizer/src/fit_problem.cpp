@@ -156,11 +156,28 @@ sim::EventModel event_model_of(const FitProblem& p) {
   return m;
 }
 
-// The event as an evaluation runs it: secondary contacts are looked for by the reports' full run
-// only (evaluate() with an event), as no target reads them.
-sim::EventDef evaluation_event_def() {
+// Whether a target reads its vehicle's motion after the impact (its trajectory to rest), not only
+// the impact.
+bool reads_trajectory(const Target& t) {
+  switch (t.def.kind) {
+    case FitTargetKind::Rest:
+    case FitTargetKind::PathPoint: return true;
+    case FitTargetKind::Bound:
+      return t.def.quantity == scenario::FitBoundQuantity::TimeToRest || t.def.quantity == scenario::FitBoundQuantity::PathLength;
+    default: return false;
+  }
+}
+
+// The event as an evaluation runs it: the trajectories of the vehicles whose motion a target reads,
+// and no secondary contacts (the reports' full run looks for them: evaluate() with an event), as
+// no target reads them.
+sim::EventDef evaluation_event_def(const FitProblem& p) {
   sim::EventDef d = sim::event_defaults();
   d.check_secondary_contacts = false;
+  d.trajectories = {false, false};
+  for (const Target& t : p.targets) {
+    if (reads_trajectory(t)) d.trajectories[static_cast<std::size_t>(t.role - 1)] = true;
+  }
   return d;
 }
 
@@ -684,6 +701,7 @@ std::string event_failure(const sim::EventResult& e) {
     return std::string("the impulse model refused the impact: ") + sim::status_name(e.impact.result.status);
   }
   for (const auto& run : e.vehicles) {
+    if (!run.simulated) continue;
     const auto st = run.trajectory.status;
     if (st == sim::TrajectoryStatus::SolverFailure || st == sim::TrajectoryStatus::InvalidInput) {
       return run.vehicle->id + "'s trajectory: " + sim::status_name(st) +
@@ -718,7 +736,7 @@ Workspace make_workspace(const FitProblem& p) { return Workspace{p.model, {}, {}
 const Evaluation& evaluate(const FitProblem& p, const double* x, Workspace& ws) {
   try {
     set_parameters(p, x, ws.model);
-    sim::simulate_event(ws.model, evaluation_event_def(), ws.event);
+    sim::simulate_event(ws.model, evaluation_event_def(p), ws.event);
     evaluate_event(p, ws.event, ws.evaluation);
   } catch (const InputError& err) {
     fail_with(ws.evaluation, std::string("the parameters give an invalid scenario: ") + err.what());

@@ -210,13 +210,18 @@ void simulate_event(const EventModel& m, const EventDef& def, EventResult& out) 
     run.vehicle = vehicles[k];
     run.model = m.trajectory[i];
     run.rest_evidence = m.rest_evidence[i];
+    run.simulated = def.trajectories[i];
+    if (!run.simulated) {
+      run.trajectory = TrajectoryResult{};
+      continue;
+    }
     const double psi = pre[k]->heading_rad;
     const Vec2 v_B = geom::to_B(psi, post[k]->v_W_post_mps);
     run.trajectory = simulate_trajectory(run.model, initial_state(pre[k]->r_W_m, psi, v_B, post[k]->yaw_rate_post_radps));
   }
   if (!def.check_secondary_contacts) return;
-  assert(m.trajectory[0].def.record_path && (count == 1 || m.trajectory[1].def.record_path) &&
-         "secondary contacts are found on the paths");
+  assert(m.trajectory[0].def.record_path && (count == 1 || m.trajectory[1].def.record_path) && def.trajectories[0] &&
+         (count == 1 || def.trajectories[1]) && "secondary contacts are found on the paths");
 
   // Secondary contacts, by sampling both paths at their common output times.
   if (!m.no_contact_check_reason.empty()) {

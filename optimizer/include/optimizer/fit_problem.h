@@ -57,8 +57,9 @@ struct FitProblem {
   std::string variant;      // empty for the [fit] section as written, else the variant's name
   std::string description;  // the configuration's description ([fit] or the variant's), may be empty
   // The event of `base`, validated once (sim::make_event_model), as an evaluation runs it: the
-  // paths are recorded only when a target needs them (path_point), and then the secondary
-  // contacts are not looked for either (no target reads them). It points into `base`, so a copy or
+  // paths are recorded only when a target needs them (path_point). An evaluation also runs only
+  // the trajectories to rest that a target reads (rest, path_point, a bound on the time to rest or
+  // the path length), and looks for no secondary contacts (no target reads them). It points into `base`, so a copy or
   // a move of the problem builds it again for its own base.
   sim::EventModel model;
 

@@ -21,6 +21,8 @@ struct VehicleRun {
   TrajectoryModel model;
   TrajectoryResult trajectory;
   const scenario::RestEvidence* rest_evidence = nullptr;  // the first documented rest, if any
+  // False when EventDef::trajectories skipped this vehicle: `trajectory` is then left at its defaults.
+  bool simulated = true;
 };
 
 // The first contact after the vehicles separated from the impact: with each other, or with a
@@ -86,8 +88,12 @@ struct EventDef {
   // vehicle's TrajectoryDef::record_path; a caller that needs only the rests (a fit without path
   // targets) turns both off.
   bool check_secondary_contacts = true;
+  // Which vehicles' trajectories to rest to run: [0] impact.vehicle_1, [1] impact.vehicle_2. A
+  // caller that reads only the impact of a vehicle (a fit without a target on its motion after the
+  // impact) skips its trajectory (VehicleRun::simulated false). The secondary contacts need both.
+  std::array<bool, 2> trajectories{true, true};
 };
-// check_secondary_contacts = true (the user sees every contact the paths make);
+// check_secondary_contacts = true (the user sees every contact the paths make); trajectories = both;
 // resolve_secondary_contacts = false (report only: what PC-Crash calls a post-impact collision is
 // a modelling decision the user takes); max_secondary_contacts = 5 (a vehicle pinned against a
 // wall would otherwise produce a contact every output interval). EventDef{} == event_defaults().
