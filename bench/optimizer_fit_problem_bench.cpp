@@ -2,8 +2,10 @@
 // initial values, as the search and the profiles make it ~6000 times a fit: the parameters set on
 // a workspace's copy of the event model, the event simulated in place without paths or secondary
 // contacts, the targets' residuals. Issue 14's goal: <= 150 us. Beside it, from the same run:
-//   - `x_event`: its median over that of the event model alone (sim::simulate_event on the same
-//     model, parameters already set), the overhead of setting the parameters and the residuals;
+//   - `x_event`: its median over that of the event model alone as the evaluation runs it
+//     (sim::simulate_event on the same model, parameters already set: the impact and the Chevy's
+//     trajectory, the one its targets read), the overhead of setting the parameters and the
+//     residuals;
 //   - the same evaluation from the fitted scenario (apply_parameters: a copy of the scenario and
 //     the whole validation for every evaluation, as the fit did before the event model),
 //     BM_FitEvaluation_FromScenario, for what building the model once saves.
@@ -49,6 +51,7 @@ const Fixture& fixture() {
     optimizer::set_parameters(f.p, f.x.data(), ws.model);
     sim::EventDef def = sim::event_defaults();
     def.check_secondary_contacts = false;
+    def.trajectories = {true, false};  // the targets read the Chevy's rest (and the impact point)
     f.event_us = median_us([&] { sim::simulate_event(ws.model, def, ws.event); benchmark::DoNotOptimize(ws.event); }, 201);
     scenario::Scenario fitted;
     sim::EventResult e;
