@@ -21,7 +21,8 @@
 
 namespace crashfit::scenario {
 
-// What a free parameter sets in a copy of the scenario.
+// What a free parameter sets: the scenario's field below (optimizer::apply_parameters, for the
+// reports), and the same field of the event model (optimizer::set_parameters, for the evaluations).
 enum class FitParameterKind {
   Speed,         // impact.motion_k of `vehicle`: speed along its heading, m/s
   Heading,       // impact.motion_k of `vehicle`: heading ψ, rad; the velocity turns with it
