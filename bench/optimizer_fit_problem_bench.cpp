@@ -11,30 +11,19 @@
 //     BM_FitEvaluation_FromScenario, for what building the model once saves.
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <vector>
 
 #include "optimizer/fit.h"
 #include "optimizer/fit_problem.h"
+#include "bench/median_us.h"
 #include "tests/support/iptm.h"
 
 namespace {
 
 using namespace crashfit;
 
-template <class F>
-double median_us(F&& f, int runs) {
-  std::vector<double> times;
-  for (int i = 0; i < runs; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::nth_element(times.begin(), times.begin() + runs / 2, times.end());
-  return times[runs / 2];
-}
+using crashfit::bench::median_us;
 
 struct Fixture {
   scenario::Scenario s = test::iptm_scenario();

@@ -42,6 +42,7 @@
 #include "sim/impact_stage.h"
 #include "sim/scenario_trajectory.h"
 #include "sim/trajectory.h"
+#include "bench/median_us.h"
 #include "tests/support/iptm.h"
 
 namespace {
@@ -100,17 +101,7 @@ Rk4Rest rk4_to_rest(const TrajectoryModel& m, const TrajectoryState& y0, double 
   return {Vec2(y[sim::kStateX], y[sim::kStateY]), t, rhs};
 }
 
-template <class F>
-double median_us(F&& f, int runs) {
-  std::vector<double> times;
-  for (int i = 0; i < runs; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::nth_element(times.begin(), times.begin() + runs / 2, times.end());
-  return times[runs / 2];
-}
+using crashfit::bench::median_us;
 
 struct Calibration {
   Vec2 reference_W = Vec2::Zero();

@@ -57,8 +57,9 @@ std::string error_of(const scenario::Scenario& s, const scenario::FitSpec& f) {
   return "";
 }
 
-TEST(FitProblem, EachParameterSetsItsField) {
-  const auto s = iptm();
+// The Buick's speed and heading, the contact angle, restitution, inter-vehicle and road friction,
+// the Chevy's right-rear braking and front steer, and the impact offset.
+scenario::FitSpec every_kind_fit() {
   scenario::FitSpec f = speed_fit();
   f.parameters.push_back(param(FitParameterKind::Heading, "buick", -90 * kDeg, -100 * kDeg, -80 * kDeg));
   f.parameters.push_back(param(FitParameterKind::ContactAngle, "", -90 * kDeg, -120 * kDeg, -60 * kDeg));
@@ -70,7 +71,12 @@ TEST(FitProblem, EachParameterSetsItsField) {
   auto off = param(FitParameterKind::ImpactOffset, "", 0.0, -0.2, 0.2);
   off.crush = "contact damage only";
   f.parameters.push_back(off);
-  const FitProblem p = make_fit_problem(s, f);
+  return f;
+}
+
+TEST(FitProblem, EachParameterSetsItsField) {
+  const auto s = iptm();
+  const FitProblem p = make_fit_problem(s, every_kind_fit());
   const std::vector<double> x = {25 * kMph, -85 * kDeg, -95 * kDeg, 0.2, 0.5, 0.72, 0.4, -0.1, 0.05};
   const scenario::Scenario a = apply_parameters(p, x);
   const auto& m2 = *a.impact->motion_2;
@@ -102,20 +108,10 @@ TEST(FitProblem, EachParameterSetsItsField) {
 // reused across the points, in both orders, so a field left over from the point before would show.
 TEST(FitProblem, SetParametersGivesTheEventOfTheFittedScenario) {
   const auto s = iptm();
-  scenario::FitSpec f = speed_fit();
-  f.parameters.push_back(param(FitParameterKind::Heading, "buick", -90 * kDeg, -100 * kDeg, -80 * kDeg));
-  f.parameters.push_back(param(FitParameterKind::ContactAngle, "", -90 * kDeg, -120 * kDeg, -60 * kDeg));
-  f.parameters.push_back(param(FitParameterKind::Restitution, "", 0.15, 0.05, 0.25));
-  f.parameters.push_back(param(FitParameterKind::Friction, "", 0.6, 0.2, 1.0));
-  f.parameters.push_back(param(FitParameterKind::RoadFriction, "", 0.75, 0.6, 0.9));
-  f.parameters.push_back(param(FitParameterKind::Brake, "chevy", 1.0, 0.0, 1.0, 3));
-  f.parameters.push_back(param(FitParameterKind::Steer, "chevy", 0.0, -0.5, 0.5, scenario::kFitFrontWheels));
+  scenario::FitSpec f = every_kind_fit();
   f.parameters.push_back(param(FitParameterKind::Steer, "buick", 0.0, -0.5, 0.5, 1));
   f.parameters.push_back(param(FitParameterKind::YawInertia, "chevy", 2500.0, 2000.0, 3500.0));
   f.parameters.push_back(param(FitParameterKind::YawInertia, "buick", 2800.0, 2000.0, 3500.0));
-  auto off = param(FitParameterKind::ImpactOffset, "", 0.0, -0.1, 0.1);
-  off.crush = "contact damage only";
-  f.parameters.push_back(off);
   f.targets.push_back(test::impact_point_target("chevy", "contact damage only", 1 * kIn));
   // A target on the Buick's motion after the impact, so that its trajectory runs too.
   scenario::FitTargetSpec buick_path;
@@ -127,8 +123,8 @@ TEST(FitProblem, SetParametersGivesTheEventOfTheFittedScenario) {
   f.targets.push_back(buick_path);
   const FitProblem p = make_fit_problem(s, f);
   const std::vector<std::vector<double>> points = {
-      {25 * kMph, -85 * kDeg, -95 * kDeg, 0.2, 0.5, 0.72, 0.4, -0.1, 0.05, 2400.0, 3000.0, 0.05},
-      {31 * kMph, -93 * kDeg, -88 * kDeg, 0.1, 0.3, 0.85, 0.0, 0.2, -0.3, 3100.0, 2200.0, -0.04},
+      {25 * kMph, -85 * kDeg, -95 * kDeg, 0.2, 0.5, 0.72, 0.4, -0.1, 0.05, 0.05, 2400.0, 3000.0},
+      {31 * kMph, -93 * kDeg, -88 * kDeg, 0.1, 0.3, 0.78, 0.0, 0.2, -0.04, -0.3, 3100.0, 2200.0},
       initial_values(p)};
   Workspace ws = make_workspace(p);
   for (int pass = 0; pass < 2; ++pass) {
