@@ -595,5 +595,44 @@ TEST(Trajectory, RunWithoutPathAllocatesNothing) {
   EXPECT_EQ(rz.status, TrajectoryStatus::AtRest);
 }
 
+// A run without the path or step records goes to rest in one CVODE call (CV_NORMAL, its per-call
+// limit the steps left in the budget), one with them a step a call (CV_ONE_STEP): the same steps
+// and the same end, bit for bit, through zone crossings (a root that restarts the history) and
+// when the step budget runs out (CV_TOO_MUCH_WORK after the same number of steps).
+TEST(Trajectory, OneCallToRestTakesTheStepsOfOneStepACall) {
+  TrajectoryModel zoned = car(0.75, WheelMode::Locked);
+  zoned.wheel_params = mixed_wheels();
+  zoned.road.zones.push_back({"gravel", {Vec2(8, -50), Vec2(11, -50), Vec2(11, 50), Vec2(8, 50)}, 0.5});
+  TrajectoryModel budget = car(0.75, WheelMode::Locked);
+  budget.def.max_steps = 40;  // the spin-out takes 91
+  TrajectoryModel budget_zoned = zoned;
+  budget_zoned.def.max_steps = 60;
+  for (const TrajectoryModel& base : {zoned, budget, budget_zoned}) {
+    TrajectoryModel sampled = base, bare = base;
+    sampled.def.record_path = true;
+    bare.def.record_path = false;
+    const TrajectoryResult a = simulate_trajectory(sampled, spin_out());
+    const TrajectoryResult b = simulate_trajectory(bare, spin_out());
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_EQ(a.cvode_flag, b.cvode_flag);
+    EXPECT_EQ(a.steps, b.steps);
+    EXPECT_EQ(a.rhs_evaluations, b.rhs_evaluations);
+    EXPECT_EQ(a.zone_crossings, b.zone_crossings);
+    EXPECT_EQ(a.end.t_s, b.end.t_s);
+    EXPECT_EQ(a.end.r_W_m, b.end.r_W_m);
+    EXPECT_EQ(a.end.heading_rad, b.end.heading_rad);
+    EXPECT_EQ(a.end.v_W_mps, b.end.v_W_mps);
+  }
+  // The cases are what they claim: crossings, and failures at the budget.
+  TrajectoryModel z = zoned;
+  z.def.record_path = false;
+  EXPECT_GT(simulate_trajectory(z, spin_out()).zone_crossings, 0);
+  TrajectoryModel f = budget;
+  f.def.record_path = false;
+  const TrajectoryResult failed = simulate_trajectory(f, spin_out());
+  EXPECT_EQ(failed.cvode_flag_name, "CV_TOO_MUCH_WORK");
+  EXPECT_EQ(failed.steps, 41);  // the budget and the one step of the last call
+}
+
 }  // namespace sim_trajectory_test
 }  // namespace crashfit::sim

@@ -547,13 +547,24 @@ struct Simulation {
   // distance to tout, here t_max). The step budget: once max_steps steps are taken, one more call
   // is made in CV_NORMAL mode with CVODE's own per-call limit set to 1 step, so that CVODE itself
   // stops with CV_TOO_MUCH_WORK (after at most one more step) unless it reaches rest or t_max.
+  //
+  // Without path samples or step records nothing is done between the steps, so CVODE is called in
+  // CV_NORMAL mode towards t_max with its per-call limit set to the steps left in the budget plus
+  // one: it takes the same steps (the first step is sized from the same tout, and the stop time
+  // and the root checks act after each step alike), returns only at a root, at t_max or on a
+  // failure (CV_TOO_MUCH_WORK after the same number of steps), and saves a call per step.
   void integrate() {
     double t = 0.0;
+    const bool between_steps = def.record_path || def.record_steps;
     for (;;) {
       long nst = 0;
       CVodeGetNumSteps(cv.mem, &nst);
       int flag = 0;
-      if (steps_before_restart + nst >= def.max_steps) {
+      if (!between_steps) {
+        // At least 1: after the budget, one step a call, as below.
+        CVodeSetMaxNumSteps(cv.mem, std::max(1L, def.max_steps + 1 - (steps_before_restart + nst)));
+        flag = CVode(cv.mem, def.t_max_s, cv.y, &t, CV_NORMAL);
+      } else if (steps_before_restart + nst >= def.max_steps) {
         CVodeSetMaxNumSteps(cv.mem, 1);
         flag = CVode(cv.mem, def.t_max_s, cv.y, &t, CV_NORMAL);
       } else {
