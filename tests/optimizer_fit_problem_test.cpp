@@ -179,7 +179,9 @@ TEST(FitProblem, AnEvaluationSkipsTheTrajectoriesNoTargetReads) {
 // event model is set, not copied from the scenario, and the event and the residuals are written in
 // place.
 TEST(FitProblem, AnEvaluationOnAWorkspaceAllocatesNothingAfterTheFirst) {
-  const auto s = iptm();
+  auto s = iptm();
+  // A friction zone somewhere on the road: each run's copy of the trajectory model holds its polygon.
+  s.road->zones.push_back({"wet patch", 0.5, {Vec2(-40, -40), Vec2(-30, -40), Vec2(-30, -30), Vec2(-40, -30)}, {}});
   scenario::FitSpec f = speed_fit();
   f.parameters.push_back(param(FitParameterKind::RoadFriction, "", 0.75, 0.6, 0.9));
   auto off = param(FitParameterKind::ImpactOffset, "", 0.0, -0.1, 0.1);

@@ -192,10 +192,12 @@ EventResult simulate_event(const EventModel& m, const EventDef& def) {
 void simulate_event(const EventModel& m, const EventDef& def, EventResult& out) {
   out.impact = run_impact_stage(m.impact, impact_stage_defaults());
   out.warnings = out.impact.warnings;
-  out.vehicles.clear();
   out.secondary_contact.reset();
   out.resolved_contacts.clear();
-  if (out.impact.result.status != ImpactStatus::Ok) return;
+  if (out.impact.result.status != ImpactStatus::Ok) {
+    out.vehicles.clear();
+    return;
+  }
 
   // Trajectory to rest of each vehicle, from its post-impact state.
   // With a fixed object only vehicle 1 moves on (the object is body 2 and stays where it is).
@@ -203,7 +205,7 @@ void simulate_event(const EventModel& m, const EventDef& def, EventResult& out) 
   const BodyState* pre[] = {&out.impact.input.state_1, &out.impact.input.state_2};
   const BodyImpact* post[] = {&out.impact.result.body_1, &out.impact.result.body_2};
   const scenario::VehicleSpec* vehicles[] = {out.impact.vehicle_1, out.impact.vehicle_2};
-  out.vehicles.resize(static_cast<std::size_t>(count));
+  out.vehicles.resize(static_cast<std::size_t>(count));  // the runs of the last event are reused in place
   for (int k = 0; k < count; ++k) {
     const auto i = static_cast<std::size_t>(k);
     VehicleRun& run = out.vehicles[i];
