@@ -164,8 +164,13 @@ bool reads_trajectory(const Target& t) {
     case FitTargetKind::PathPoint: return true;
     case FitTargetKind::Bound:
       return t.def.quantity == scenario::FitBoundQuantity::TimeToRest || t.def.quantity == scenario::FitBoundQuantity::PathLength;
-    default: return false;
+    case FitTargetKind::ImpactPoint:
+    case FitTargetKind::Dv:
+    case FitTargetKind::Domega:
+    case FitTargetKind::Speed:
+    case FitTargetKind::EdrDv: return false;
   }
+  return true;
 }
 
 // The event as an evaluation runs it: the trajectories of the vehicles whose motion a target reads,
