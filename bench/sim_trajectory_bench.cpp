@@ -103,6 +103,22 @@ Rk4Rest rk4_to_rest(const TrajectoryModel& m, const TrajectoryState& y0, double 
 
 using crashfit::bench::median_us;
 
+// The median time of one RHS evaluation of a model at a state, ns (batches of 1000).
+double rhs_ns(const TrajectoryModel& m, const TrajectoryState& y0) {
+  const sim::WheelMu mu = sim::wheel_mu(m, y0);
+  TrajectoryState y = y0;
+  return 1e3 * median_us(
+                   [&] {
+                     for (int i = 0; i < 1000; ++i) {
+                       benchmark::DoNotOptimize(y);
+                       TrajectoryState d = sim::trajectory_rhs(m, mu, y);
+                       benchmark::DoNotOptimize(d);
+                     }
+                   },
+                   101) /
+         1000.0;
+}
+
 struct Calibration {
   Vec2 reference_W = Vec2::Zero();
   double cvode_err_m = 0.0;
@@ -112,6 +128,7 @@ struct Calibration {
   double h_1mm = 0.0, err_1mm = 0.0;
   double h_match = 0.0, err_match = 0.0;
   double cvode_us = 0.0, cvode_1mm_us = 0.0, rk4_1mm_us = 0.0, rk4_match_us = 0.0;
+  double rhs_limit_us = 0.0;  // RHS evaluations of the default run × the median time of one
 };
 
 TrajectoryModel with_tolerance(double rtol) {
@@ -172,6 +189,7 @@ const Calibration& calibration() {
     c.h_1mm = rk4_step_for(m, c.reference_W, 1e-3, &c.err_1mm);
     c.h_match = rk4_step_for(m, c.reference_W, std::max(c.cvode_err_m, 1e-12), &c.err_match);
     c.cvode_us = median_us([&] { benchmark::DoNotOptimize(sim::simulate_trajectory(m, spin_state())); }, 101);
+    c.rhs_limit_us = 1e-3 * rhs_ns(m, spin_state()) * static_cast<double>(c.cvode_rhs);
     c.cvode_1mm_us = median_us([&] { benchmark::DoNotOptimize(sim::simulate_trajectory(loose, spin_state())); }, 101);
     c.rk4_1mm_us = median_us([&] { benchmark::DoNotOptimize(rk4_to_rest(m, spin_state(), c.h_1mm)); }, 101);
     c.rk4_match_us = median_us([&] { benchmark::DoNotOptimize(rk4_to_rest(m, spin_state(), c.h_match)); }, 21);
@@ -180,6 +198,9 @@ const Calibration& calibration() {
                 "defaults' accuracy %.3g ms (error %.2e m)\n",
                 c.cvode_err_m, c.cvode_steps, c.cvode_rhs, c.rtol_1mm, c.cvode_1mm_err, c.cvode_1mm_rhs, 1e3 * c.h_1mm,
                 c.err_1mm, 1e3 * c.h_match, c.err_match);
+    std::printf("calibration: spin-out, CVODE (defaults): median %.1f us = %.2f x RHS x evaluations (%.1f us; issue "
+                "14: <= 40 us and within 3 x)\n",
+                c.cvode_us, c.cvode_us / c.rhs_limit_us, c.rhs_limit_us);
     std::printf("calibration medians: CVODE (defaults) %.1f us; CVODE (1 mm) %.1f us; RK4 (1 mm) %.1f us = %.2f x "
                 "CVODE (1 mm) = %.2f x CVODE (defaults); RK4 (defaults' accuracy) %.1f us = %.2f x CVODE (defaults)\n",
                 c.cvode_us, c.cvode_1mm_us, c.rk4_1mm_us, c.rk4_1mm_us / c.cvode_1mm_us, c.rk4_1mm_us / c.cvode_us,
@@ -206,6 +227,7 @@ void BM_Cvode_SpinOutToRest(benchmark::State& state) {
   const TrajectoryState y0 = spin_state();
   state.counters["rhs"] = static_cast<double>(cvode_to_rest(state, m, y0));
   state.counters["err_m"] = c.cvode_err_m;
+  state.counters["x_rhs"] = c.cvode_us / c.rhs_limit_us;  // issue 14: within 3x
 }
 BENCHMARK(BM_Cvode_SpinOutToRest)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
@@ -312,21 +334,7 @@ TrajectoryModel at_tolerance(TrajectoryModel m, double tol) {
   return m;
 }
 
-// The median time of one RHS evaluation of a model at its initial state, ns (batches of 1000).
-double rhs_ns(const IptmRun& r) {
-  const sim::WheelMu mu = sim::wheel_mu(r.model, r.y0);
-  TrajectoryState y = r.y0;
-  return 1e3 * median_us(
-                   [&] {
-                     for (int i = 0; i < 1000; ++i) {
-                       benchmark::DoNotOptimize(y);
-                       TrajectoryState d = sim::trajectory_rhs(r.model, mu, y);
-                       benchmark::DoNotOptimize(d);
-                     }
-                   },
-                   101) /
-         1000.0;
-}
+double rhs_ns(const IptmRun& r) { return rhs_ns(r.model, r.y0); }
 
 struct IptmFigures {
   long rhs = 0, steps = 0;
