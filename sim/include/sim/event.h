@@ -54,10 +54,13 @@ struct EventResult {
 
 // The event validated once (make_event_model): the impact's setup, each moving vehicle's
 // trajectory model, the bodies of the secondary contacts and the documented rests, all in SI.
-// Evaluating the event under other values (a fit, the Monte Carlo's cuts, a posterior) sets fields
-// on a copy of it (ImpactSetup's motions, centroid, normal and impulse choices; a TrajectoryModel's
-// road.mu, yaw inertia and wheel_params) and calls simulate_event() on the copy: nothing reads the
-// scenario again. The pointers are into the scenario, which must outlive the model.
+// Evaluating the event under other values (the fit and the posterior: optimizer::set_parameters)
+// sets fields on a copy of it (ImpactSetup's motions, centroid, normal and impulse choices; a
+// TrajectoryModel's road.mu, yaw inertia and wheel_params) and calls simulate_event() on the copy:
+// nothing reads the scenario again. (The selection cuts and the likelihood weighting start from
+// given post-impact states, not from an impact, and keep a plan of their own with the trajectory
+// models built once, uncertainty/cuts.h.) The pointers are into the scenario, which must outlive
+// the model.
 struct EventModel {
   ImpactSetup impact;
   int vehicle_count = 2;  // 2, or 1 with a fixed object (vehicle_count(ImpactStage))
