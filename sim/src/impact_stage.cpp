@@ -50,6 +50,22 @@ void require_model(const scenario::Scenario& s, const scenario::ImpactSpec& imp)
   }
 }
 
+// Refuses an impact point more than sdef.point_outside_error_m outside vehicle 1's outline: the
+// impulse acts on the body's surface or within its crush. The distance is taken in vehicle 1's
+// frame, where the point is r_1P (no placed copy of the outline).
+void require_point_on_outline(const ImpactSetup& m, const vehicle::Outline& o1, const ImpactStageDef& sdef) {
+  const double d1 = geom::distance_to_polygon(o1.vertices_B_m, m.r_1P_m);
+  if (d1 > sdef.point_outside_error_m) {
+    const std::string& id_1 = m.vehicle_1->id;
+    throw InputError(key(m, "centroid_1"),
+                     "the impact point (centroid_1 of " + id_1 + ") lies " +
+                         units::format_quantity(d1, units::Dimension::Length, m.display) + " outside " + id_1 +
+                         "'s outline: the impulse acts on the body's surface or within its crush (at most " +
+                         units::format_quantity(sdef.point_outside_error_m, units::body_length_unit(m.display), 3) +
+                         " outside)");
+  }
+}
+
 // The impact of vehicle 1 with a fixed object: body 2 is a BodyType::FixedObstacle at rest.
 ImpactStage run_object_stage(const ImpactSetup& m, const ImpactStageDef& sdef) {
   ImpactStage out;
@@ -82,14 +98,7 @@ ImpactStage run_object_stage(const ImpactSetup& m, const ImpactStageDef& sdef) {
     out.r_1P_m = m.r_1P_m;
     p_W = geom::point_to_W(m.r_1P_m, r1_W, psi_1);
     out.point_source = "impact.centroid_1";
-    // The distance of P from the outline, in vehicle 1's frame (where P is r_1P): no placed copy.
-    const double d1 = geom::distance_to_polygon(o1.vertices_B_m, m.r_1P_m);
-    if (d1 > sdef.point_outside_error_m) {
-      throw InputError(key(m, "centroid_1"),
-                       "the impact point (centroid_1 of " + id_1 + ") lies " + length(d1) + " outside " + id_1 +
-                           "'s outline: the impulse acts on the body's surface or within its crush (at most " +
-                           tolerance(sdef.point_outside_error_m) + " outside)");
-    }
+    require_point_on_outline(m, o1, sdef);
     if (c.overlap_centroid_W) {
       out.point_to_overlap_m = geom::distance_to_polygon(c.overlap_W, p_W);
       if (*out.point_to_overlap_m > sdef.point_overlap_warn_m) {
@@ -246,14 +255,7 @@ ImpactStage run_impact_stage(const ImpactSetup& m, const ImpactStageDef& sdef) {
     const vehicle::Outline& o1 = *m.outline_1;
     geometry = contact_geometry(o1, r1_W, psi_1, *m.outline_2, r2_W, psi_2);
     // vehicle::validate_scenario checks the file's centroid_1 on the body; a fit may move it.
-    // The distance of P from the outline, in vehicle 1's frame (where P is r_1P): no placed copy.
-    const double d1 = geom::distance_to_polygon(o1.vertices_B_m, m.r_1P_m);
-    if (d1 > sdef.point_outside_error_m) {
-      throw InputError(key(m, "centroid_1"),
-                       "the impact point (centroid_1 of " + id_1 + ") lies " + length(d1) + " outside " + id_1 +
-                           "'s outline: the impulse acts on the body's surface or within its crush (at most " +
-                           tolerance(sdef.point_outside_error_m) + " outside)");
-    }
+    require_point_on_outline(m, o1, sdef);
     out.point_to_overlap_m = distance_to_overlap(*geometry, p_W);
     if (!geometry->in_contact && geometry->separation_m > sdef.gap_error_m) {
       throw InputError(key(m, m.position_2_given ? "motion_2" : "centroid_2"),
