@@ -61,19 +61,24 @@ struct Objective {
   std::vector<double> x;            // the parameters of the point being evaluated, SI
   std::optional<Workspace> scratch;  // made at the first evaluation
 
-  std::vector<double> x_of(const std::vector<double>& uu) const {
-    std::vector<double> x(uu.size());
+  // The SI parameters of the normalised point uu, into out (its storage reused).
+  void set_x(const std::vector<double>& uu, std::vector<double>& out) const {
+    out.resize(uu.size());
     for (std::size_t i = 0; i < uu.size(); ++i) {
       const auto& d = problem->parameters[i].def;
-      x[i] = d.lower + std::clamp(uu[i], 0.0, 1.0) * (d.upper - d.lower);
+      out[i] = d.lower + std::clamp(uu[i], 0.0, 1.0) * (d.upper - d.lower);
     }
-    return x;
+  }
+  std::vector<double> x_of(const std::vector<double>& uu) const {
+    std::vector<double> out;
+    set_x(uu, out);
+    return out;
   }
 
   double operator()(const std::vector<double>& v) {
     for (std::size_t j = 0; j < free.size(); ++j) u[static_cast<std::size_t>(free[j])] = v[j];
     if (!scratch) scratch = make_workspace(*problem);
-    x = x_of(u);
+    set_x(u, x);  // in place: no vector per evaluation
     const Evaluation& e = evaluate(*problem, x.data(), *scratch);
     ++evaluations;
     double f = e.objective;
