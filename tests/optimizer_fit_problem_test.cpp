@@ -64,7 +64,7 @@ scenario::FitSpec every_kind_fit() {
   f.parameters.push_back(param(FitParameterKind::Heading, "buick", -90 * kDeg, -100 * kDeg, -80 * kDeg));
   f.parameters.push_back(param(FitParameterKind::ContactAngle, "", -90 * kDeg, -120 * kDeg, -60 * kDeg));
   f.parameters.push_back(param(FitParameterKind::Restitution, "", 0.15, 0.05, 0.25));
-  f.parameters.push_back(param(FitParameterKind::Friction, "", 0.6, 0.2, 1.0));
+  f.parameters.push_back(param(FitParameterKind::Friction, "", 0.6, 0.02, 1.0));
   f.parameters.push_back(param(FitParameterKind::RoadFriction, "", 0.75, 0.7, 0.8));
   f.parameters.push_back(param(FitParameterKind::Brake, "chevy", 1.0, 0.0, 1.0, 3));
   f.parameters.push_back(param(FitParameterKind::Steer, "chevy", 0.0, -0.5, 0.5, scenario::kFitFrontWheels));
@@ -124,7 +124,7 @@ TEST(FitProblem, SetParametersGivesTheEventOfTheFittedScenario) {
   const FitProblem p = make_fit_problem(s, f);
   const std::vector<std::vector<double>> points = {
       {25 * kMph, -85 * kDeg, -95 * kDeg, 0.2, 0.5, 0.72, 0.4, -0.1, 0.05, 0.05, 2400.0, 3000.0},
-      {31 * kMph, -93 * kDeg, -88 * kDeg, 0.1, 0.3, 0.78, 0.0, 0.2, -0.04, -0.3, 3100.0, 2200.0},
+      {31 * kMph, -93 * kDeg, -88 * kDeg, 0.1, 0.05, 0.78, 0.0, 0.2, -0.04, -0.3, 3100.0, 2200.0},
       initial_values(p)};
   Workspace ws = make_workspace(p);
   for (int pass = 0; pass < 2; ++pass) {
@@ -142,6 +142,12 @@ TEST(FitProblem, SetParametersGivesTheEventOfTheFittedScenario) {
       EXPECT_EQ(e.impact.result.body_1.dv_B_mps, ref.impact.result.body_1.dv_B_mps);
       EXPECT_EQ(e.impact.result.body_2.dyaw_rate_radps, ref.impact.result.body_2.dyaw_rate_radps);
       EXPECT_EQ(e.impact.inertia_2.value_kgm2, ref.impact.inertia_2.value_kgm2);
+      EXPECT_EQ(e.impact.result.sliding, ref.impact.result.sliding);
+      // The second point's inter-vehicle friction, 0.05, caps the impulse ratio, so a friction not
+      // set on the model would show there.
+      if (&x == &points[1]) {
+        EXPECT_TRUE(e.impact.result.sliding);
+      }
       ASSERT_EQ(e.vehicles.size(), 2u);
       for (std::size_t k = 0; k < 2; ++k) {
         EXPECT_EQ(e.vehicles[k].trajectory.rest_position_W_m, ref.vehicles[k].trajectory.rest_position_W_m) << k;
