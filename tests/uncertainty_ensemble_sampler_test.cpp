@@ -585,6 +585,175 @@ TEST(EnsembleSampler, ModeJumpsGiveTheModesTheirWeights) {
   EXPECT_GT(std::abs(without - 0.7), 0.1);
 }
 
+// The KDE move (emcee 3's KDEMove, ensemble_sampler.h) alone, without mode jumps: its proposals
+// land in both modes, and its ratio gives them their weights.
+TEST(EnsembleSampler, KdeMovesGiveTheModesTheirWeights) {
+  const Target t = two_modes();
+  SamplerConfig cfg = config(7, 32, 4, 500, 1500, 2);
+  cfg.def.kde_fraction = 0.5;
+  double mcse = 0.0;
+  const PosteriorPart p = run_sampler(t, cfg);
+  const double with = share_right(p, &mcse);
+  EXPECT_NEAR(with, 0.7, 4.0 * mcse) << "mcse " << mcse;  // measured 0.6986, mcse 0.0040
+  // Each mode's own moments: x's sd 0.5 within a mode and y's N(0, 1).
+  const std::vector<double> x = parameter_draws(p, 0), y = parameter_draws(p, 1);
+  double sx = 0, sxx = 0, n = 0;
+  for (double v : x) {
+    if (v > 0.0) sx += v, sxx += v * v, ++n;
+  }
+  const double mean_right = sx / n, sd_right = std::sqrt(sxx / n - mean_right * mean_right);
+  EXPECT_NEAR(mean_right, 4.0, 0.02);  // measured 4.0048
+  EXPECT_NEAR(sd_right, 0.5, 0.02);    // measured 0.4982
+  const Summary sy = summarise_parameter(p, 1);
+  EXPECT_NEAR(sy.mean, 0.0, 4.0 * sy.mcse_mean);  // measured 0.0134 (MCSE 0.0069)
+  EXPECT_NEAR(sy.sd, 1.0, 0.03);                  // measured 1.0036
+  // The modes' weights mix faster than with the mode jumps: x's τ measured 11.6 steps, against
+  // 51.7 with ModeJumpsGiveTheModesTheirWeights's share 0.1 of jumps, whose share's MCSE is 0.0091.
+  EXPECT_LT(mcse, 0.006);
+}
+
+// The KDE move on the locked-wheel slide (one dimension): the quadrature's mean and quantiles. And
+// with too few walkers in the other half for a covariance (2 in 1-D: more than d + 1 are needed),
+// the KDE share falls back to stretch moves and the posterior is still the quadrature's.
+TEST(EnsembleSampler, KdeMovesKeepTheSlidePosterior) {
+  const std::array<double, 5> table{16.27821, 16.42007, 17.14149, 17.83370, 17.96326};
+  for (std::size_t walkers : {std::size_t{32}, std::size_t{4}}) {
+    SlideTarget slide;
+    SamplerConfig c = slide_config(2);
+    c.walkers = walkers;
+    c.steps = walkers == 32 ? 2000 : 16000;
+    c.def.kde_fraction = 0.5;
+    const PosteriorPart p = run_sampler(slide.target, c);
+    const Summary s = summarise_parameter(p, 0);
+    // Measured, 32 walkers: mean 17.1356 (MCSE 0.0020), quantiles within 1.8 MCSE, sd 0.4327;
+    // 4 walkers: mean 17.1313 (MCSE 0.0045), quantiles within 1.9 MCSE, sd 0.4326.
+    EXPECT_NEAR(s.mean, 17.13609, 4.0 * s.mcse_mean) << walkers;
+    for (std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(s.quantiles[k], table[k], 4.0 * s.mcse_quantiles[k]) << walkers << " " << k;
+    EXPECT_NEAR(s.sd, 0.42982, 4.0 * s.sd / std::sqrt(2.0 * s.ess_mean)) << walkers;
+  }
+}
+
+// Two modes of different shapes: weight 0.3 on x ~ N(−4, 0.3²), y ~ N(1, 0.4²), and 0.7 on a
+// correlated normal, x ~ N(4, 0.8²), y ~ N(−1, 1), correlation 0.8; on the box [−10, 10]².
+Target two_shapes() {
+  Target t;
+  t.lo = {-10.0, -10.0};
+  t.hi = {10.0, 10.0};
+  t.log_density = [](const double* th, void*) {
+    const double two_pi = 2.0 * std::numbers::pi;
+    const double zl = (th[0] + 4.0) / 0.3, wl = (th[1] - 1.0) / 0.4;
+    const double left = 0.3 * std::exp(-0.5 * (zl * zl + wl * wl)) / (two_pi * 0.3 * 0.4);
+    const double zr = (th[0] - 4.0) / 0.8, wr = th[1] + 1.0, rho = 0.8;
+    const double q = (zr * zr - 2.0 * rho * zr * wr + wr * wr) / (1.0 - rho * rho);
+    const double right = 0.7 * std::exp(-0.5 * q) / (two_pi * 0.8 * std::sqrt(1.0 - rho * rho));
+    return Evaluation{std::log(left + right), true};
+  };
+  return t;
+}
+
+// The KDE move's two clusters of kernels, each of its own covariance, carry walkers between modes
+// of different shapes, and give them their weights and their own moments.
+TEST(EnsembleSampler, KdeMovesGiveModesOfDifferentShapesTheirWeights) {
+  const Target t = two_shapes();
+  SamplerConfig cfg = config(7, 32, 4, 500, 1500, 2);
+  cfg.def.kde_fraction = 0.5;
+  double mcse = 0.0;
+  const PosteriorPart p = run_sampler(t, cfg);
+  const double share = share_right(p, &mcse);
+  EXPECT_NEAR(share, 0.7, 4.0 * mcse) << "mcse " << mcse;  // measured 0.6992, mcse 0.0035
+  const std::vector<double> x = parameter_draws(p, 0), y = parameter_draws(p, 1);
+  double n = 0, sx = 0, sxx = 0, sy = 0, syy = 0, sxy = 0, nl = 0, syl = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (x[i] > 0.0) {
+      ++n, sx += x[i], sxx += x[i] * x[i], sy += y[i], syy += y[i] * y[i], sxy += x[i] * y[i];
+    } else {
+      ++nl, syl += y[i];
+    }
+  }
+  const double mx = sx / n, my = sy / n, vx = sxx / n - mx * mx, vy = syy / n - my * my;
+  EXPECT_NEAR(mx, 4.0, 0.03);                                         // measured 4.0002
+  EXPECT_NEAR(std::sqrt(vx), 0.8, 0.03);                              // measured 0.7992
+  EXPECT_NEAR((sxy / n - mx * my) / std::sqrt(vx * vy), 0.8, 0.02);  // measured 0.7984
+  EXPECT_NEAR(syl / nl, 1.0, 0.03);                                   // measured 1.0070
+  // The mode jumps of DE-MCMC, whose X_a − X_b does not match modes of different shapes, give
+  // the share a larger MCSE over the same run.
+  cfg.def.kde_fraction = 0.0;
+  cfg.def.mode_jump_fraction = 0.5;
+  double mcse_jumps = 0.0;
+  share_right(run_sampler(t, cfg), &mcse_jumps);
+  EXPECT_GT(mcse_jumps, 1.3 * mcse) << mcse_jumps << " " << mcse;  // measured 0.0054: 1.54 times
+}
+
+// 2-means also splits a posterior of one mode: the KDE's two clusters of kernels must leave it the
+// posterior, here a correlated normal, x ~ N(1, 1), y ~ N(−2, 0.5²), correlation 0.9.
+TEST(EnsembleSampler, KdeMovesKeepACorrelatedNormal) {
+  Target t;
+  t.lo = {-10.0, -10.0};
+  t.hi = {10.0, 10.0};
+  t.log_density = [](const double* th, void*) {
+    const double z = th[0] - 1.0, w = (th[1] + 2.0) / 0.5, rho = 0.9;
+    return Evaluation{-0.5 * (z * z - 2.0 * rho * z * w + w * w) / (1.0 - rho * rho), true};
+  };
+  SamplerConfig cfg = config(5, 16, 4, 300, 3000, 2);
+  cfg.def.kde_fraction = 0.5;
+  const PosteriorPart p = run_sampler(t, cfg);
+  const Summary sx = summarise_parameter(p, 0), sy = summarise_parameter(p, 1);
+  EXPECT_NEAR(sx.mean, 1.0, 4.0 * sx.mcse_mean);   // measured 1.0099 (MCSE 0.0062)
+  EXPECT_NEAR(sy.mean, -2.0, 4.0 * sy.mcse_mean);  // measured -1.9945 (MCSE 0.0033)
+  EXPECT_NEAR(sx.sd, 1.0, 4.0 * sx.sd / std::sqrt(2.0 * sx.ess_mean));  // measured 0.9996 (tolerance 0.017)
+  EXPECT_NEAR(sy.sd, 0.5, 4.0 * sy.sd / std::sqrt(2.0 * sy.ess_mean));  // measured 0.5015
+  // The 2.5 and 97.5 % quantiles of x: 1 ± 1.95996 (measured 1.5 and 0.4 MCSE away).
+  EXPECT_NEAR(sx.quantiles[0], 1.0 - 1.959964, 4.0 * sx.mcse_quantiles[0]);
+  EXPECT_NEAR(sx.quantiles[4], 1.0 + 1.959964, 4.0 * sx.mcse_quantiles[4]);
+}
+
+TEST(EnsembleSampler, KdeShareIsCheckedAndPartOfTheIdentity) {
+  const Target t = two_modes();
+  SamplerConfig cfg;
+  cfg.walkers = 8;
+  cfg.steps = 8;
+  cfg.def.mode_jump_fraction = 0.5;
+  cfg.def.kde_fraction = 0.6;  // with the jumps, more than every move
+  EXPECT_THROW(run_sampler(t, cfg), InputError);
+  cfg.def.kde_fraction = -0.1;
+  EXPECT_THROW(run_sampler(t, cfg), InputError);
+  cfg.def.kde_fraction = 0.5;
+  cfg.ensemble_count = 2;
+  const PosteriorPart a = run_sampler(t, cfg);
+  cfg.first_ensemble = 2;
+  cfg.def.kde_fraction = 0.4;
+  const PosteriorPart b = run_sampler(t, cfg);
+  EXPECT_THROW(merge_parts({a, b}, {"a", "b"}), InputError);
+  const PosteriorPart back = part_from_json(part_to_json(a), "a.json");
+  EXPECT_EQ(back.kde_fraction, 0.5);
+  EXPECT_TRUE(same_result(back, a));
+}
+
+TEST(EnsembleSampler, KdeMovesAreBitIdenticalForAnyThreadCountAndAllocateNothing) {
+  const Target t = two_modes();
+  SamplerConfig cfg = config(11, 16, 4, 20, 100, 1);
+  cfg.def.kde_fraction = 0.4;
+  cfg.def.mode_jump_fraction = 0.1;
+  const PosteriorPart one = run_sampler(t, cfg);
+  cfg.threads = 2;
+  const PosteriorPart two = run_sampler(t, cfg);
+  EXPECT_TRUE(same_result(one, two));
+  // A sampler without KDE moves keeps the streams it had before they existed: another result.
+  cfg.def.kde_fraction = 0.0;
+  EXPECT_FALSE(same_result(one, run_sampler(t, cfg)));
+  cfg.def.kde_fraction = 0.4;
+  for (unsigned threads : {1u, 2u}) {
+    cfg.threads = threads;
+    EnsembleSampler s(t, cfg);
+    ASSERT_TRUE(s.ready());
+    s.reserve(200);
+    for (int i = 0; i < 5; ++i) s.step();
+    const long before = crashfit::test::allocations();
+    for (int i = 0; i < 200; ++i) s.step();
+    EXPECT_EQ(crashfit::test::allocations() - before, 0) << threads;
+  }
+}
+
 TEST(EnsembleSampler, ModeJumpShareIsCheckedAndPartOfTheIdentity) {
   const Target t = two_modes();
   SamplerConfig cfg;
@@ -620,6 +789,7 @@ TEST(EnsembleSampler, DefaultsAreTheInClassValues) {
   using test::expect_default;
   expect_default(in_class.stretch_a, fn.stretch_a, 2.0, "stretch_a");
   expect_default(in_class.mode_jump_fraction, fn.mode_jump_fraction, 0.0, "mode_jump_fraction");
+  expect_default(in_class.kde_fraction, fn.kde_fraction, 0.0, "kde_fraction");
   expect_default(in_class.init_attempts, fn.init_attempts, 1000, "init_attempts");
   expect_default(in_class.ball_truncation_sd, fn.ball_truncation_sd, 3.0, "ball_truncation_sd");
   expect_default<std::uint64_t>(in_class.ess_check_every, fn.ess_check_every, 100, "ess_check_every");

@@ -26,6 +26,7 @@ struct PosteriorOptions : ScenarioOptions {
   unsigned threads = 0;
   double target_ess = 0.0;
   double mode_jumps = -1.0;  // -1: inference::posterior_defaults()
+  double kde_moves = -1.0;   // -1: inference::posterior_defaults()
   std::vector<std::string> probabilities;
   std::string shard;
   std::vector<std::string> merge;
@@ -62,6 +63,7 @@ int run_posterior(const PosteriorOptions& o, std::ostream& out, std::ostream& er
   if (o.ensembles > 0) pd.ensembles = o.ensembles;
   if (o.target_ess > 0.0) pd.target_ess = o.target_ess;
   if (o.mode_jumps >= 0.0) pd.mode_jump_fraction = o.mode_jumps;
+  if (o.kde_moves >= 0.0) pd.kde_fraction = o.kde_moves;
   pd.threads = o.threads;
   std::vector<inference::Statement> statements;
   for (const std::string& text : o.probabilities) statements.push_back(inference::parse_statement(text, problem));
@@ -155,6 +157,9 @@ Command add_posterior_command(CLI::App& parent) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--mode-jumps", o->mode_jumps,
                   "Share of DE-MCMC mode jumps among the moves (ter Braak 2006; default 0.1, 0: the stretch move alone)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--kde-moves", o->kde_moves,
+                  "Share of KDE independence moves among the moves (emcee 3's KDEMove; default 0.1, 0: none)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--probability", o->probabilities,
                   "The posterior probability of a statement about a parameter or derived quantity, e.g. \"buick.speed > 30 "

@@ -131,6 +131,7 @@ std::string sampler_line(const inference::EventPosterior& r) {
   return "Affine-invariant ensemble sampler (Goodman & Weare 2010" +
          (part.mode_jump_fraction > 0.0 ? ", with a share " + fixed(part.mode_jump_fraction, 2) + " of DE-MCMC mode jumps, ter Braak 2006"
                                         : std::string()) +
+         (part.kde_fraction > 0.0 ? ", a share " + fixed(part.kde_fraction, 2) + " of KDE independence moves, emcee 3" : std::string()) +
          "): " + std::to_string(part.ensembles) + " ensembles of " +
          std::to_string(part.walkers) + " walkers, " + std::to_string(part.warmup_steps) + " warm-up and " +
          std::to_string(stored) + " stored steps, seed " + std::to_string(part.seed) + "; " + std::to_string(r.evaluations) +
@@ -204,6 +205,7 @@ nlohmann::json posterior_json(const optimizer::FitProblem& p, const inference::E
                    {"ensembles", part.ensembles},
                    {"warmup_steps", part.warmup_steps},
                    {"mode_jump_fraction", part.mode_jump_fraction},
+                   {"kde_fraction", part.kde_fraction},
                    {"stored_steps", part.runs.empty() ? 0 : part.runs.front().stored_steps},
                    {"evaluations", r.evaluations},
                    {"failed", r.failed},

@@ -15,7 +15,7 @@ namespace {
 using nlohmann::json;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr const char* kPartKind = "crashfit posterior part";
-constexpr int kPartFormat = 1;
+constexpr int kPartFormat = 2;  // 2: kde_fraction
 
 // Bitwise equality of double arrays: a merge or a continuation must reproduce the very bits.
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
@@ -38,6 +38,7 @@ bool same_identity(const PosteriorPart& a, const PosteriorPart& b, std::string& 
   if (a.thin != b.thin) return differ("thinnings");
   if (std::memcmp(&a.stretch_a, &b.stretch_a, sizeof(double)) != 0) return differ("stretch moves' a");
   if (std::memcmp(&a.mode_jump_fraction, &b.mode_jump_fraction, sizeof(double)) != 0) return differ("shares of mode jumps");
+  if (std::memcmp(&a.kde_fraction, &b.kde_fraction, sizeof(double)) != 0) return differ("shares of KDE moves");
   if (a.init != b.init || !same_bits(a.init_centre, b.init_centre) || !same_bits(a.init_radius, b.init_radius)) {
     return differ("starts");
   }
@@ -308,6 +309,7 @@ std::string part_to_json(const PosteriorPart& p) {
                   {"thin", p.thin},
                   {"stretch_a", p.stretch_a},
                   {"mode_jump_fraction", p.mode_jump_fraction},
+                  {"kde_fraction", p.kde_fraction},
                   {"init", {{"kind", init_name(p.init)}, {"centre", p.init_centre}, {"radius", p.init_radius}}},
                   {"status", status_name(p.status)},
                   {"threads", p.threads},
@@ -348,6 +350,10 @@ PosteriorPart part_from_json(std::string_view text, const std::string& file) {
   p.stretch_a = rd.number(j, "stretch_a", "");
   p.mode_jump_fraction = rd.number(j, "mode_jump_fraction", "");
   if (!(p.mode_jump_fraction >= 0.0 && p.mode_jump_fraction <= 1.0)) rd.fail("mode_jump_fraction", "expected a share in [0, 1]");
+  p.kde_fraction = rd.number(j, "kde_fraction", "");
+  if (!(p.kde_fraction >= 0.0 && p.mode_jump_fraction + p.kde_fraction <= 1.0)) {
+    rd.fail("kde_fraction", "expected a share in [0, 1 − mode_jump_fraction]");
+  }
   const json& init = rd.at(j, "init", "");
   const std::string kind = rd.str(init, "kind", "init.");
   if (kind == "ball") p.init = InitKind::Ball;

@@ -45,6 +45,7 @@ struct PosteriorDef {
   std::size_t prior_draws = 4000;     // prior draws for the prior's interval of every quantity
   double rhat_warn = 1.01;            // warn when a quantity's R̂ exceeds it
   double mode_jump_fraction = 0.1;    // share of DE-MCMC mode jumps (uncertainty::SamplerDef)
+  double kde_fraction = 0.0;          // share of KDE independence moves (uncertainty::SamplerDef)
 };
 // walkers = 0 (2·max(d, 4): Goodman & Weare need W > d, emcee recommends W >= 2d, and a few more
 //   than 2d keep the stretch move from collapsing into a subspace in small d);

@@ -66,6 +66,9 @@ struct SamplerDef {
   // The share of moves that are differential-evolution mode jumps instead of stretch moves
   // (below), each walker choosing by its own uniform.
   double mode_jump_fraction = 0.0;
+  // The share of moves that are independence proposals drawn from a kernel density estimate of
+  // the other half (below), chosen by the same uniform.
+  double kde_fraction = 0.0;
   int init_attempts = 1000;
   double ball_truncation_sd = 3.0;
   std::uint64_t ess_check_every = 100;
@@ -80,6 +83,21 @@ struct SamplerDef {
 // The proposal is symmetric, so it is accepted with min(1, p(Y)/p(X_k)); a mixture of the two
 // kernels with a fixed share keeps the target invariant. A share of 0.1 is ter Braak's "γ = 1
 // every 10th generation";
+// kde_fraction = 0 (off). The KDE move of emcee 3 (Foreman-Mackey et al., "emcee v3: A Python
+// ensemble sampling toolkit for affine-invariant MCMC", JOSS 4(43):1864, 2019, moves.KDEMove):
+// the other half's n walkers define a Gaussian kernel density estimate q, one kernel on each
+// walker; walker k proposes Y ~ q, independently of X_k, and accepts with
+// min(1, p(Y) q(X_k) / (p(X_k) q(Y))), the Metropolis–Hastings ratio of an independence proposal
+// (Tierney, "Markov chains for exploring posterior distributions", Ann. Stat. 22:1701-1728, 1994,
+// §2.3.3). q depends only on the other half, which stands still while this half moves, so each
+// walker's move keeps p invariant given the other half, as the stretch move does (Foreman-Mackey
+// et al. 2013, §3). Where a mode jump needs two partners in two modes and modes of one shape, a KDE
+// proposal lands in any mode that holds walkers of the other half, in proportion to them, and the
+// ratio corrects the proportion. The kernels: the other half is split in two by 2-means (kept
+// when each part has more than d + 1 walkers), and each part's kernels have its sample covariance
+// times Scott's factor n_c^(−2/(d+4)) (Scott, "Multivariate Density Estimation", 1992, eq. 6.42;
+// scipy's gaussian_kde default), so each of two modes gets kernels of its own shape. With too few
+// walkers for a covariance that is positive definite, a KDE move is a stretch move;
 // init_attempts = 1000 candidate starts per walker before the run reports InitFailed;
 // ball_truncation_sd = 3 (a ball start's normal is cut at ±3 sd, so a start stays near the point);
 // ess_check_every = 100 stored steps between checks of the target ESS.

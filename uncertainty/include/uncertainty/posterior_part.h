@@ -22,7 +22,7 @@ namespace crashfit::uncertainty {
 
 // What became of the proposed moves of one phase (warm-up or sampling) of one ensemble.
 struct MoveCounts {
-  std::uint64_t proposals = 0;  // stretch moves proposed
+  std::uint64_t proposals = 0;  // moves proposed (stretch, mode jump or KDE)
   std::uint64_t accepted = 0;
   std::uint64_t outside = 0;    // outside the prior's box: rejected without evaluating the model
   std::uint64_t failed = 0;     // the model failed (a failed simulation): rejected and counted
@@ -75,6 +75,7 @@ struct PosteriorPart {
   std::uint64_t thin = 1;          // one step in `thin` is stored
   double stretch_a = 0.0;
   double mode_jump_fraction = 0.0;  // SamplerDef::mode_jump_fraction
+  double kde_fraction = 0.0;        // SamplerDef::kde_fraction
   InitKind init = InitKind::Prior;
   std::vector<double> init_centre;  // Ball
   std::vector<double> init_radius;  // Ball
@@ -122,7 +123,7 @@ PosteriorPart merge_parts(const std::vector<PosteriorPart>& parts, const std::ve
 // Equal results: everything but threads, wall time and merged_parts, compared bit for bit.
 bool same_result(const PosteriorPart& a, const PosteriorPart& b);
 
-// The part as JSON text (format 1; doubles in the shortest form that reads back to the same bits;
+// The part as JSON text (format 2; doubles in the shortest form that reads back to the same bits;
 // an infinite bound as null) and back. The reader throws InputError naming `file` and the key
 // when the text is not a partial posterior result of this format or is inconsistent.
 std::string part_to_json(const PosteriorPart& p);
