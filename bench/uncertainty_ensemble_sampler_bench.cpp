@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "uncertainty/ensemble_sampler.h"
+#include "uncertainty/kde_proposal.h"
 
 namespace {
 
@@ -83,5 +84,48 @@ void BM_Step(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kMoves));  // moves per second
 }
 BENCHMARK(BM_Step)->Arg(1)->Arg(2)->ArgNames({"threads"});
+
+// The KDE move's fit (uncertainty/kde_proposal.h) for one half of the event's default ensemble on
+// the IPTM posterior: 50 walkers in 5-D, two groups as the two modes are. Every half-step of every
+// ensemble fits once, on the calling thread, so a step of 4 ensembles fits 8 times. The baseline,
+// measured in the same run, is one evaluation of the fitted density at a point (what each KDE
+// move does twice); `x_density` is the fit's time over it.
+void BM_FitKde(benchmark::State& state) {
+  const std::size_t n = 50, d = 5;
+  Stream g(11);
+  std::vector<double> x(n * d);
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t i = 0; i < d; ++i) x[k * d + i] = (i == 0 && k < 30 ? -1.0 : 1.0) * 3.0 + sample_standard_normal(g);
+  }
+  KdeProposal q;
+  resize(q, n, d);
+  std::vector<double> u(d), v(d), y(d, 0.5);
+  std::vector<double> times;
+  for (int rep = 0; rep < 7; ++rep) {
+    const int evals = 20000;
+    double sink = 0.0;
+    fit_kde(q, x.data(), n, d);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int e = 0; e < evals; ++e) {
+      y[1] = 1e-6 * e;
+      sink += kde_log_density(q, y.data(), x.data(), n, d, u.data(), v.data());
+    }
+    benchmark::DoNotOptimize(sink);
+    times.push_back(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / evals);
+  }
+  std::sort(times.begin(), times.end());
+  const double density_ns = times[3];
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    fit_kde(q, x.data(), n, d);
+    benchmark::DoNotOptimize(q.clusters);
+  }
+  const double fit_ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
+                        static_cast<double>(state.iterations());
+  state.counters["clusters"] = static_cast<double>(q.clusters);
+  state.counters["density_ns"] = density_ns;
+  state.counters["x_density"] = fit_ns / density_ns;
+}
+BENCHMARK(BM_FitKde)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

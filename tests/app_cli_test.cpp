@@ -204,7 +204,7 @@ TEST(Cli, FixedObjectScenarioRunsImpactSimulateFitAndReport) {
   const auto jf = nlohmann::json::parse(fit.out);
   EXPECT_NEAR(jf["parameters"]["taurus.speed_mps"].get<double>() / kMph, 40.0, 1.0);
   const auto dir = std::filesystem::temp_directory_path() / "crashfit_cli_small_overlap";
-  const CliRun rep = run({"report", so, "--out", dir.string(), "--posterior-draws", "400"});
+  const CliRun rep = run({"report", so, "--out", dir.string(), "--posterior-draws", "1600"});
   ASSERT_EQ(rep.code, 0) << rep.err;
   EXPECT_NE(read((dir / "report.html").string()).find("rigid barrier"), std::string::npos);
   const CliRun cor = run({"correct", so});

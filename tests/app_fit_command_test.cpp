@@ -126,7 +126,7 @@ TEST(Cli, ReportOfAFitThatMissesItsEvidenceExitsOne) {
   std::ofstream(path) << text;
   const auto dir = std::filesystem::temp_directory_path() / "crashfit_cli_report_far";
   std::filesystem::remove_all(dir);
-  const CliRun r = run({"report", path, "--out", dir.string(), "--fit-variant", "laboratory", "--posterior-draws", "400"});
+  const CliRun r = run({"report", path, "--out", dir.string(), "--fit-variant", "laboratory", "--posterior-draws", "1600"});
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("the fit does not reproduce the evidence"), std::string::npos) << r.err;
   const std::string page = read((dir / "report.html").string());

@@ -44,7 +44,7 @@ nlohmann::json result_of(const std::string& text) {
 }
 
 TEST(PosteriorCommand, JsonHasTheIssuesKeysAndShardsMergeIntoTheSingleRun) {
-  const std::vector<std::string> common = {"--draws", "320", "--warmup", "10", "--json", "--probability", "buick.speed > 30 mph"};
+  const std::vector<std::string> common = {"--draws", "320", "--walkers", "10", "--warmup", "10", "--json", "--probability", "buick.speed > 30 mph"};
   std::vector<std::string> single = {"posterior", kIptm};
   single.insert(single.end(), common.begin(), common.end());
   const CliRun r = run(single);
@@ -69,7 +69,7 @@ TEST(PosteriorCommand, JsonHasTheIssuesKeysAndShardsMergeIntoTheSingleRun) {
   std::filesystem::create_directories(dir);
   std::vector<std::string> merge = {"posterior", kIptm, "--merge"};
   for (const char* shard : {"1/2", "0/2"}) {
-    std::vector<std::string> args = {"posterior", kIptm, "--draws", "320", "--warmup", "10", "--shard", shard, "--threads", "1"};
+    std::vector<std::string> args = {"posterior", kIptm, "--draws", "320", "--walkers", "10", "--warmup", "10", "--shard", shard, "--threads", "1"};
     const CliRun s = run(args);
     ASSERT_EQ(s.code, 0) << s.err;
     const std::string part = (dir / (std::string("part") + shard[0] + ".json")).string();
@@ -87,7 +87,7 @@ TEST(PosteriorCommand, EdrDvTargetTakesItsSigmaFromTheMonteCarlo) {
   const std::string path = variant("edr", "\n[[fit.targets]]\ntarget = \"edr_dv\"\nvehicle = \"chevy\"\nedr = \"C\"\n"
                                           "[[fit.targets]]\ntarget = \"speed\"\nvehicle = \"buick\"\nspeed = \"27 mph\"\n"
                                           "tolerance = \"2 mph\"\nsigma = \"3 mph\"\n");
-  const CliRun r = run({"posterior", path, "--draws", "320", "--warmup", "10", "--json"});
+  const CliRun r = run({"posterior", path, "--draws", "320", "--walkers", "10", "--warmup", "10", "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("EDR C of chevy: sigma of the corrected dv from the Monte Carlo"), std::string::npos) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -113,8 +113,10 @@ TEST(PosteriorCommand, BadInputIsExitTwoAndNamesTheKey) {
   };
   expect_bad({"posterior", kIptm, "--draws", "10"}, "--draws");
   expect_bad({"posterior", kIptm, "--draws", "320", "--probability", "ford.speed > 3 mph"}, "unknown quantity \"ford.speed\"");
-  expect_bad({"posterior", kIptm, "--draws", "320", "--shard", "5/2"}, "--shard");
-  expect_bad({"posterior", kIptm, "--draws", "320", "--shard", "0/2", "--json"}, "--shard");
+  expect_bad({"posterior", kIptm, "--draws", "320", "--walkers", "10", "--shard", "5/2"}, "--shard");
+  expect_bad({"posterior", kIptm, "--draws", "320", "--walkers", "10", "--shard", "0/2", "--json"}, "--shard");
+  expect_bad({"posterior", kIptm, "--draws", "320", "--walkers", "10", "--mode-jumps", "0.6", "--kde-moves", "0.5"},
+             "posterior.kde_fraction");
   const std::string no_source = variant("no_source", "", "bounds = [0.55, 0.9]", "bounds = [0.55, 0.9]\nprior = \"normal\"\nprior_mean = 0.75\nprior_sd = 0.05");
   expect_bad({"posterior", no_source, "--draws", "320"}, "prior_source");
   const std::string mode = variant("mode", "", "bounds = [0.55, 0.9]",

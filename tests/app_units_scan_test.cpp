@@ -107,9 +107,9 @@ TEST(UnitsScan, EverySubcommandOnUsScenariosPrintsNoSiUnit) {
         {{"pulse", "--scenario", s, "--edr", tag == "iptm" ? "A" : "acm", "--synthesize", out + "/pulse.csv"}, 0},
         {{"pulse", out + "/pulse.csv", "--scenario", s, "--edr", tag == "iptm" ? "A" : "acm"}, 0},
         {{"pulse", "--scenario", s, "--edr", tag == "iptm" ? "A" : "acm", "--sweep"}, 0},
-        {{"posterior", s, "--draws", "400", "--warmup", "10", "--probability",
+        {{"posterior", s, "--draws", "400", "--walkers", "10", "--warmup", "10", "--probability",
           std::string(tag == "iptm" ? "buick" : "sedan") + ".speed > 30 mph"}, 0},
-        {{"report", s, "--out", out, "--posterior-draws", "400"}, fit_code},
+        {{"report", s, "--out", out, "--posterior-draws", "1600"}, fit_code},
     };
     for (const Case& c : cases) {
       std::string what = tag + ":";
@@ -126,8 +126,8 @@ TEST(UnitsScan, EverySubcommandOnUsScenariosPrintsNoSiUnit) {
   const std::string so = std::string(CRASHFIT_SOURCE_DIR) + "/scenarios/small-overlap-barrier.toml";
   const std::string so_out = (dir() / "small_overlap_out").string();
   for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
-           {"impact", so}, {"simulate", so, "--out", so_out}, {"fit", so, "--out", so_out}, {"posterior", so, "--draws", "400", "--warmup", "10"},
-           {"report", so, "--out", so_out, "--posterior-draws", "400"}}) {
+           {"impact", so}, {"simulate", so, "--out", so_out}, {"fit", so, "--out", so_out}, {"posterior", so, "--draws", "400", "--walkers", "10", "--warmup", "10"},
+           {"report", so, "--out", so_out, "--posterior-draws", "1600"}}) {
     const CliRun r = run(args);
     EXPECT_EQ(r.code, 0) << args[0] << "\n" << r.text;
     expect_no_si("small-overlap: " + args[0], r);

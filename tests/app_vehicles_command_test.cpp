@@ -153,7 +153,7 @@ TEST(Vehicles, SpecScenarioRunsEverySubcommand) {
        {std::vector<std::string>{"impact", path, "--json"}, {"simulate", path, "--json"}, {"mc", path, "--json"},
         {"map", path, "--json"}, {"pulse", "--scenario", path, "--edr", "A", "--sweep", "--json"},
         {"cuts", path, "--samples", "200", "--json"}, {"fit", path, "--json"},
-        {"report", path, "--out", out_dir.string(), "--posterior-draws", "400"}}) {
+        {"report", path, "--out", out_dir.string(), "--posterior-draws", "1600"}}) {
     const CliRun r = run(args);
     EXPECT_EQ(r.code, 0) << args[0] << ": " << r.err;
   }

@@ -52,6 +52,9 @@ optimizer::FitProblem problem_of(const std::vector<scenario::FitParameterSpec>& 
 EventPosterior run(const optimizer::FitProblem& p, std::uint64_t draws, std::uint64_t warmup, unsigned threads,
                    const std::vector<Statement>& statements = {}) {
   PosteriorDef def = posterior_defaults();
+  // 2·max(d, 4) walkers, fewer than the default's 20·d, for short runs of many steps; the KDE
+  // moves then have one cluster of kernels.
+  def.walkers = 2 * std::max<std::size_t>(p.parameters.size(), 4);
   def.draws = draws;
   def.warmup_steps = warmup;
   def.threads = threads;
@@ -235,7 +238,7 @@ TEST(EventPosterior, DefaultsAreTheInClassValues) {
   using test::expect_default;
   expect_default<std::size_t>(in_class.walkers, fn.walkers, 0, "walkers");
   expect_default<std::uint64_t>(in_class.ensembles, fn.ensembles, 4, "ensembles");
-  expect_default<std::uint64_t>(in_class.draws, fn.draws, 40000, "draws");
+  expect_default<std::uint64_t>(in_class.draws, fn.draws, 64000, "draws");
   expect_default<std::uint64_t>(in_class.warmup_steps, fn.warmup_steps, 0, "warmup_steps");
   EXPECT_FALSE(in_class.target_ess.has_value());
   EXPECT_FALSE(fn.target_ess.has_value());
@@ -244,6 +247,7 @@ TEST(EventPosterior, DefaultsAreTheInClassValues) {
   expect_default<std::size_t>(in_class.prior_draws, fn.prior_draws, 4000, "prior_draws");
   expect_default(in_class.rhat_warn, fn.rhat_warn, 1.01, "rhat_warn");
   expect_default(in_class.mode_jump_fraction, fn.mode_jump_fraction, 0.1, "mode_jump_fraction");
+  expect_default(in_class.kde_fraction, fn.kde_fraction, 0.5, "kde_fraction");
 }
 
 }  // namespace inference_event_posterior_test

@@ -78,12 +78,11 @@ void check_tbone_calibration(std::uint64_t replications, std::size_t bins) {
   def.sbc.draws = 99;
   def.sbc.bins = bins;
   def.posterior = posterior_defaults();
-  // 4 ensembles × 8 walkers, 600 warm-up steps, then sampling until every bulk and tail ESS reaches
-  // 200 (at most 1500 stored steps): a long run of this posterior (1000 + 2000 steps) measured
-  // τ ≈ 36 steps and R̂ 1.01, so the warm-up is ~17τ from starts dispersed over the prior, and an
-  // ESS of 200 holds the 99 draws at spacing τ.
-  def.posterior.draws = 32 * 1500;
-  def.posterior.warmup_steps = 600;
+  // The default sampler (4 ensembles × 60 walkers, a share 0.5 of KDE moves and 0.1 of mode
+  // jumps), 150 warm-up steps, then sampling until every bulk and tail ESS reaches 200 (at most
+  // 500 stored steps): an ESS of 200 holds the 99 draws at spacing τ.
+  def.posterior.draws = 240 * 500;
+  def.posterior.warmup_steps = 150;
   def.posterior.target_ess = 200.0;  // ends early once every bulk and tail ESS reaches 200
   def.posterior.threads = 2;
   const EventSbcResult r = run_event_sbc(p, def);
@@ -103,18 +102,19 @@ void check_tbone_calibration(std::uint64_t replications, std::size_t bins) {
   }
 }
 
-// The calibration at CI's small N: 10 replications (95 s on 2 cores), the ranks in 2 bins (5
+// The calibration at CI's small N: 10 replications (94 s on 2 cores), the ranks in 2 bins (5
 // expected in each). It catches only a gross miscalibration: 10 ranks in one half (p = 0.002), a
 // 50 % interval that covers none or all of the 10 truths, or a 90 % interval that covers 6 or fewer
 // (the normal approximation's 99 % band is [0.656, 1.144]); a posterior whose σ is half the
 // truth's covers its 90 % interval about 60 % of the time. Measured: 1 and 9 ranks in the halves
 // for the speed and the friction (p = 0.011, near the limit: the two lie on one ridge, v²/μ, so
-// they move together), 4 and 6 for the offset; 90 % coverage 1.0, 1.0, 0.9. These are the first
-// 10 replications of the validation script's N = 200 (the test below; docs/validation.md).
+// they move together), 4 and 6 for the offset; 90 % coverage 1.0, 0.9, 0.8. These are the first
+// 10 replications of the validation script's N = 100, whose ranks are uniform (the test below;
+// docs/validation.md).
 TEST(EventSbc, TheTboneCalibratesAtCisSmallN) { check_tbone_calibration(10, 2); }
 
 // N from CRASHFIT_SBC_REPLICATIONS (default 12), 20 bins from N = 100 (5 below). Disabled in CI for
-// its time: each replication runs until every bulk and tail ESS reaches 200 (8-20 s here).
+// its time: each replication runs until every bulk and tail ESS reaches 200 (about 10 s here).
 // tools/validate-posterior.sh runs it with --gtest_also_run_disabled_tests at N = 200
 // (docs/validation.md). With a fixed 300 stored steps instead, a third of the replications had too
 // few independent draws.

@@ -8,6 +8,10 @@
 //   - bit-identical for 1, 2 and 4 threads; shards merged (through their JSON) give the single run;
 //     a continued run gives the longer run; the target ESS ends the run reproducibly;
 //   - a step allocates nothing; bad configurations are InputErrors; a hopeless start is a status.
+//   - the mode jump and the KDE move give two modes their weights (the KDE move also two modes of
+//     different shapes, with each mode's moments); the KDE move keeps the slide's quadrature (also
+//     with too few walkers for its kernels) and a correlated normal, bit-identical for any thread
+//     count and without allocating.
 #include "uncertainty/ensemble_sampler.h"
 
 #include <gtest/gtest.h>
@@ -585,33 +589,6 @@ TEST(EnsembleSampler, ModeJumpsGiveTheModesTheirWeights) {
   EXPECT_GT(std::abs(without - 0.7), 0.1);
 }
 
-// The KDE move (emcee 3's KDEMove, ensemble_sampler.h) alone, without mode jumps: its proposals
-// land in both modes, and its ratio gives them their weights.
-TEST(EnsembleSampler, KdeMovesGiveTheModesTheirWeights) {
-  const Target t = two_modes();
-  SamplerConfig cfg = config(7, 32, 4, 500, 1500, 2);
-  cfg.def.kde_fraction = 0.5;
-  double mcse = 0.0;
-  const PosteriorPart p = run_sampler(t, cfg);
-  const double with = share_right(p, &mcse);
-  EXPECT_NEAR(with, 0.7, 4.0 * mcse) << "mcse " << mcse;  // measured 0.6986, mcse 0.0040
-  // Each mode's own moments: x's sd 0.5 within a mode and y's N(0, 1).
-  const std::vector<double> x = parameter_draws(p, 0), y = parameter_draws(p, 1);
-  double sx = 0, sxx = 0, n = 0;
-  for (double v : x) {
-    if (v > 0.0) sx += v, sxx += v * v, ++n;
-  }
-  const double mean_right = sx / n, sd_right = std::sqrt(sxx / n - mean_right * mean_right);
-  EXPECT_NEAR(mean_right, 4.0, 0.02);  // measured 4.0048
-  EXPECT_NEAR(sd_right, 0.5, 0.02);    // measured 0.4982
-  const Summary sy = summarise_parameter(p, 1);
-  EXPECT_NEAR(sy.mean, 0.0, 4.0 * sy.mcse_mean);  // measured 0.0134 (MCSE 0.0069)
-  EXPECT_NEAR(sy.sd, 1.0, 0.03);                  // measured 1.0036
-  // The modes' weights mix faster than with the mode jumps: x's τ measured 11.6 steps, against
-  // 51.7 with ModeJumpsGiveTheModesTheirWeights's share 0.1 of jumps, whose share's MCSE is 0.0091.
-  EXPECT_LT(mcse, 0.006);
-}
-
 // The KDE move on the locked-wheel slide (one dimension): the quadrature's mean and quantiles. And
 // with too few walkers in the other half for a covariance (2 in 1-D: more than d + 1 are needed),
 // the KDE share falls back to stretch moves and the posterior is still the quadrature's.
@@ -707,28 +684,6 @@ TEST(EnsembleSampler, KdeMovesKeepACorrelatedNormal) {
   EXPECT_NEAR(sx.quantiles[4], 1.0 + 1.959964, 4.0 * sx.mcse_quantiles[4]);
 }
 
-TEST(EnsembleSampler, KdeShareIsCheckedAndPartOfTheIdentity) {
-  const Target t = two_modes();
-  SamplerConfig cfg;
-  cfg.walkers = 8;
-  cfg.steps = 8;
-  cfg.def.mode_jump_fraction = 0.5;
-  cfg.def.kde_fraction = 0.6;  // with the jumps, more than every move
-  EXPECT_THROW(run_sampler(t, cfg), InputError);
-  cfg.def.kde_fraction = -0.1;
-  EXPECT_THROW(run_sampler(t, cfg), InputError);
-  cfg.def.kde_fraction = 0.5;
-  cfg.ensemble_count = 2;
-  const PosteriorPart a = run_sampler(t, cfg);
-  cfg.first_ensemble = 2;
-  cfg.def.kde_fraction = 0.4;
-  const PosteriorPart b = run_sampler(t, cfg);
-  EXPECT_THROW(merge_parts({a, b}, {"a", "b"}), InputError);
-  const PosteriorPart back = part_from_json(part_to_json(a), "a.json");
-  EXPECT_EQ(back.kde_fraction, 0.5);
-  EXPECT_TRUE(same_result(back, a));
-}
-
 TEST(EnsembleSampler, KdeMovesAreBitIdenticalForAnyThreadCountAndAllocateNothing) {
   const Target t = two_modes();
   SamplerConfig cfg = config(11, 16, 4, 20, 100, 1);
@@ -754,23 +709,40 @@ TEST(EnsembleSampler, KdeMovesAreBitIdenticalForAnyThreadCountAndAllocateNothing
   }
 }
 
-TEST(EnsembleSampler, ModeJumpShareIsCheckedAndPartOfTheIdentity) {
+// Each share of moves (mode jumps, KDE moves) is checked, recorded in the part and its JSON, and
+// part of the study's identity; together they may not exceed every move.
+TEST(EnsembleSampler, MoveSharesAreCheckedAndPartOfTheIdentity) {
   const Target t = two_modes();
+  struct Share {
+    double SamplerDef::*def;
+    double PosteriorPart::*part;
+  };
+  for (const Share share : {Share{&SamplerDef::mode_jump_fraction, &PosteriorPart::mode_jump_fraction},
+                            Share{&SamplerDef::kde_fraction, &PosteriorPart::kde_fraction}}) {
+    SamplerConfig cfg;
+    cfg.walkers = 8;
+    cfg.steps = 8;
+    cfg.def.*share.def = 1.5;
+    EXPECT_THROW(run_sampler(t, cfg), InputError);
+    cfg.def.*share.def = -0.1;
+    EXPECT_THROW(run_sampler(t, cfg), InputError);
+    cfg.def.*share.def = 0.1;
+    cfg.ensemble_count = 2;
+    const PosteriorPart a = run_sampler(t, cfg);
+    cfg.first_ensemble = 2;
+    cfg.def.*share.def = 0.2;
+    const PosteriorPart b = run_sampler(t, cfg);
+    EXPECT_THROW(merge_parts({a, b}, {"a", "b"}), InputError);
+    const PosteriorPart back = part_from_json(part_to_json(a), "a.json");
+    EXPECT_EQ(back.*share.part, 0.1);
+    EXPECT_TRUE(same_result(back, a));
+  }
   SamplerConfig cfg;
   cfg.walkers = 8;
   cfg.steps = 8;
-  cfg.def.mode_jump_fraction = 1.5;
+  cfg.def.mode_jump_fraction = 0.5;
+  cfg.def.kde_fraction = 0.6;
   EXPECT_THROW(run_sampler(t, cfg), InputError);
-  cfg.def.mode_jump_fraction = 0.1;
-  cfg.ensemble_count = 2;
-  const PosteriorPart a = run_sampler(t, cfg);
-  cfg.first_ensemble = 2;
-  cfg.def.mode_jump_fraction = 0.2;
-  const PosteriorPart b = run_sampler(t, cfg);
-  EXPECT_THROW(merge_parts({a, b}, {"a", "b"}), InputError);
-  const PosteriorPart back = part_from_json(part_to_json(a), "a.json");
-  EXPECT_EQ(back.mode_jump_fraction, 0.1);
-  EXPECT_TRUE(same_result(back, a));
 }
 
 }  // namespace uncertainty_ensemble_sampler_test

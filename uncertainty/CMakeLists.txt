@@ -5,7 +5,7 @@
 # results (JSON for shards), the diagnostics, simulation-based calibration (docs/posterior-design.md).
 find_package(TBB REQUIRED)
 add_library(crashfit_uncertainty src/monte_carlo.cpp src/corridor.cpp src/histogram.cpp src/cuts.cpp
-  src/mcmc_diagnostics.cpp src/ensemble_sampler.cpp src/posterior_part.cpp src/sbc.cpp src/mc_shard.cpp src/study.cpp)
+  src/mcmc_diagnostics.cpp src/kde_proposal.cpp src/ensemble_sampler.cpp src/posterior_part.cpp src/sbc.cpp src/mc_shard.cpp src/study.cpp)
 target_include_directories(crashfit_uncertainty PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(crashfit_uncertainty PUBLIC crashfit_sim crashfit_edr crashfit_vehicle crashfit_scenario Eigen3::Eigen)

@@ -144,10 +144,10 @@ Command add_posterior_command(CLI::App& parent) {
       "every derived quantity, R-hat and ESS, the predictive of each target and the probability of statements");
   cmd->add_option("scenario", o->scenario, "Scenario file (TOML) with a [fit] section")->required();
   cmd->add_option("--variant", o->variant, "Use the [fit.variants.NAME] configuration");
-  cmd->add_option("--draws", o->draws, "Stored draws in all (default 40000)")->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000000}));
-  cmd->add_option("--warmup", o->warmup, "Discarded steps per ensemble before the stored ones (default: as many as are stored)")
+  cmd->add_option("--draws", o->draws, "Stored draws in all (default 64000)")->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000000}));
+  cmd->add_option("--warmup", o->warmup, "Discarded steps per ensemble before the stored ones (default: half the stored steps)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000000}));
-  cmd->add_option("--walkers", o->walkers, "Walkers per ensemble (even, >= 2 x parameters; default 2 x max(parameters, 4))")
+  cmd->add_option("--walkers", o->walkers, "Walkers per ensemble (even, >= 2 x parameters; default 20 x parameters, at least 16)")
       ->check(CLI::Range(std::size_t{2}, std::size_t{10000}));
   cmd->add_option("--ensembles", o->ensembles, "Independent ensembles, the chains of R-hat (default 4)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1024}));
@@ -159,7 +159,7 @@ Command add_posterior_command(CLI::App& parent) {
                   "Share of DE-MCMC mode jumps among the moves (ter Braak 2006; default 0.1, 0: the stretch move alone)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--kde-moves", o->kde_moves,
-                  "Share of KDE independence moves among the moves (emcee 3's KDEMove; default 0.1, 0: none)")
+                  "Share of KDE independence moves among the moves (emcee 3's KDEMove; default 0.5, 0: none)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--probability", o->probabilities,
                   "The posterior probability of a statement about a parameter or derived quantity, e.g. \"buick.speed > 30 "

@@ -254,7 +254,7 @@ Statement parse_statement(const std::string& text, const optimizer::FitProblem& 
 uncertainty::SamplerConfig sampler_config(const optimizer::FitProblem& p, const PosteriorDef& def) {
   const std::size_t d = p.parameters.size();
   uncertainty::SamplerConfig cfg;
-  cfg.walkers = def.walkers > 0 ? def.walkers : 2 * std::max<std::size_t>(d, 4);
+  cfg.walkers = def.walkers > 0 ? def.walkers : std::max<std::size_t>(20 * d, 16);
   cfg.ensembles = def.ensembles;
   const std::uint64_t per_step = cfg.ensembles * cfg.walkers;
   cfg.steps = per_step > 0 ? def.draws / per_step : 0;
@@ -264,7 +264,7 @@ uncertainty::SamplerConfig sampler_config(const optimizer::FitProblem& p, const 
                                              " ensembles of " + std::to_string(cfg.walkers) + " walkers (at least " +
                                              std::to_string(4 * per_step) + ")");
   }
-  cfg.warmup_steps = def.warmup_steps > 0 ? def.warmup_steps : cfg.steps;
+  cfg.warmup_steps = def.warmup_steps > 0 ? def.warmup_steps : std::max<std::uint64_t>(cfg.steps / 2, 1);
   cfg.target_ess = def.target_ess;
   cfg.threads = def.threads;
   cfg.init.kind = uncertainty::InitKind::Prior;

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "uncertainty/kde_proposal.h"
 #include "units/input_error.h"
 
 namespace crashfit::uncertainty {
@@ -39,194 +40,6 @@ std::string num(double x) {
   return buf;
 }
 
-// Cholesky–Banachiewicz of the symmetric d × d matrix whose lower triangle is in a (row-major), in
-// place; the upper triangle is zeroed. False when it is not positive definite, judged by a pivot
-// below 1e-12 of its diagonal element.
-bool cholesky(double* a, std::size_t d) {
-  for (std::size_t i = 0; i < d; ++i) {
-    for (std::size_t j = 0; j <= i; ++j) {
-      double s = a[i * d + j];
-      for (std::size_t k = 0; k < j; ++k) s -= a[i * d + k] * a[j * d + k];
-      if (i == j) {
-        if (!(s > 1e-12 * a[i * d + i]) || !std::isfinite(s)) return false;
-        a[i * d + i] = std::sqrt(s);
-      } else {
-        a[i * d + j] = s / a[j * d + j];
-      }
-    }
-    for (std::size_t j = i + 1; j < d; ++j) a[i * d + j] = 0.0;
-  }
-  return true;
-}
-
-// u = L⁻¹ v (forward substitution); returns |u|².
-double whiten(const double* chol, const double* v, std::size_t d, double* u) {
-  double q = 0.0;
-  for (std::size_t i = 0; i < d; ++i) {
-    double s = v[i];
-    for (std::size_t j = 0; j < i; ++j) s -= chol[i * d + j] * u[j];
-    u[i] = s / chol[i * d + i];
-    q += u[i] * u[i];
-  }
-  return q;
-}
-
-}  // namespace
-
-// The KDE move's proposal density, fitted to the other half (SamplerDef::kde_fraction).
-struct KdeProposal {
-  static constexpr std::size_t kMaxClusters = 2;
-  static constexpr std::size_t kMaxStartWalkers = 32;  // 2-means starts from their 496 pairs
-  std::size_t clusters = 0;           // 0: no fit (the move falls back to a stretch)
-  std::vector<double> metric;         // d × d: the factor of the whole half's covariance
-  std::vector<double> chol;           // clusters × d × d: each cluster's kernel factor
-  std::vector<double> log_det;        // clusters: log det of the kernel factor
-  std::vector<std::size_t> cluster;   // n: the cluster of each walker of the half
-  std::vector<std::size_t> size;      // clusters
-  std::vector<double> centre;         // clusters × d
-  std::vector<double> white;          // n × d: the fit's whitened walkers
-  std::vector<std::size_t> label;     // n: the fit's labels of one start
-  std::vector<double> scratch;        // 3d: the fit's v and two centres
-
-  void resize(std::size_t n, std::size_t d) {
-    metric.assign(d * d, 0.0);
-    chol.assign(kMaxClusters * d * d, 0.0);
-    log_det.assign(kMaxClusters, 0.0);
-    cluster.assign(n, 0);
-    size.assign(kMaxClusters, 0);
-    centre.assign(kMaxClusters * d, 0.0);
-    white.assign(n * d, 0.0);
-    label.assign(n, 0);
-    scratch.assign(3 * d, 0.0);
-  }
-};
-
-namespace {
-
-// The covariance factor of cluster c's kernels: h²Σ_c, with Σ_c the sample covariance of its n_c
-// walkers (divisor n_c − 1) and h = n_c^(−1/(d+4)) Scott's factor.
-bool fit_cluster(KdeProposal& q, const double* x, std::size_t n, std::size_t d, std::size_t c) {
-  const std::size_t nc = q.size[c];
-  if (nc <= d + 1) return false;
-  double* mean = q.centre.data() + c * d;
-  for (std::size_t i = 0; i < d; ++i) {
-    double m = 0.0;
-    for (std::size_t k = 0; k < n; ++k) if (q.cluster[k] == c) m += x[k * d + i];
-    mean[i] = m / static_cast<double>(nc);
-  }
-  const double h2 = std::pow(static_cast<double>(nc), -2.0 / (static_cast<double>(d) + 4.0));
-  double* a = q.chol.data() + c * d * d;
-  for (std::size_t i = 0; i < d; ++i) {
-    for (std::size_t j = 0; j <= i; ++j) {
-      double s = 0.0;
-      for (std::size_t k = 0; k < n; ++k) {
-        if (q.cluster[k] == c) s += (x[k * d + i] - mean[i]) * (x[k * d + j] - mean[j]);
-      }
-      a[i * d + j] = h2 * s / static_cast<double>(nc - 1);
-    }
-  }
-  if (!cholesky(a, d)) return false;
-  double ld = 0.0;
-  for (std::size_t i = 0; i < d; ++i) ld += std::log(a[i * d + i]);
-  q.log_det[c] = ld;
-  return true;
-}
-
-// Fits q to the n walkers at x: first one cluster; then two, by 2-means (Lloyd's algorithm) in the
-// metric of the whole half's covariance, started from every pair of walkers among the first
-// kMaxStartWalkers (the walkers of a half are exchangeable) and keeping the split of least
-// within-cluster sum of squares (the first on a tie). The split is kept when both clusters have
-// more than d + 1 walkers and a positive definite covariance. Two clusters give each mode of a
-// bimodal posterior kernels of its own shape, where one cluster's kernels would span the gap. (A single start from the two walkers farthest apart found the
-// IPTM posterior's two modes in 19 % of its halves, the best of all pairs in all: the spread of the
-// unidentified parameters dominates a single start.) Whatever the split, any q fitted to the other
-// half keeps p invariant: the split sets only the moves' efficiency.
-void fit_kde(KdeProposal& q, const double* x, std::size_t n, std::size_t d) {
-  std::fill(q.cluster.begin(), q.cluster.end(), 0);
-  q.size[0] = n;
-  q.clusters = fit_cluster(q, x, n, d, 0) ? 1 : 0;
-  if (q.clusters == 0) return;
-  std::copy_n(q.chol.begin(), d * d, q.metric.begin());
-  double* z = q.white.data();  // n × d: the walkers in the metric's whitened coordinates
-  double* v = q.scratch.data();
-  double* centres = v + d;  // 2 × d
-  for (std::size_t k = 0; k < n; ++k) {
-    for (std::size_t i = 0; i < d; ++i) v[i] = x[k * d + i] - q.centre[i];
-    whiten(q.metric.data(), v, d, z + k * d);
-  }
-  auto dist2 = [&](const double* p, const double* r) {
-    double s = 0.0;
-    for (std::size_t i = 0; i < d; ++i) s += (p[i] - r[i]) * (p[i] - r[i]);
-    return s;
-  };
-  double best_ss = INFINITY;
-  const std::size_t starts = std::min(n, KdeProposal::kMaxStartWalkers);
-  for (std::size_t a = 0; a < starts; ++a) {
-    for (std::size_t b = a + 1; b < starts; ++b) {
-      std::copy_n(z + a * d, d, centres);
-      std::copy_n(z + b * d, d, centres + d);
-      std::size_t* label = q.label.data();
-      double ss = 0.0;
-      for (int iter = 0; iter < 100; ++iter) {
-        bool changed = iter == 0;
-        ss = 0.0;
-        for (std::size_t k = 0; k < n; ++k) {
-          const double r0 = dist2(z + k * d, centres), r1 = dist2(z + k * d, centres + d);
-          const std::size_t c = r1 < r0 ? 1 : 0;
-          ss += std::min(r0, r1);
-          changed = changed || c != label[k];
-          label[k] = c;
-        }
-        if (!changed) break;
-        std::size_t m[2] = {0, 0};
-        std::fill(centres, centres + 2 * d, 0.0);
-        for (std::size_t k = 0; k < n; ++k) {
-          ++m[label[k]];
-          for (std::size_t i = 0; i < d; ++i) centres[label[k] * d + i] += z[k * d + i];
-        }
-        if (m[0] == 0 || m[1] == 0) break;
-        for (std::size_t c = 0; c < 2; ++c) {
-          for (std::size_t i = 0; i < d; ++i) centres[c * d + i] /= static_cast<double>(m[c]);
-        }
-      }
-      if (ss < best_ss) {
-        best_ss = ss;
-        std::copy_n(label, n, q.cluster.begin());
-      }
-    }
-  }
-  q.size[0] = q.size[1] = 0;
-  for (std::size_t k = 0; k < n; ++k) ++q.size[q.cluster[k]];
-  if (q.size[0] > 0 && q.size[1] > 0 && fit_cluster(q, x, n, d, 0) && fit_cluster(q, x, n, d, 1)) {
-    q.clusters = 2;
-    return;
-  }
-  std::fill(q.cluster.begin(), q.cluster.end(), 0);
-  q.size[0] = n;
-  q.size[1] = 0;
-  q.clusters = fit_cluster(q, x, n, d, 0) ? 1 : 0;
-}
-
-// log q(y) up to a constant that is the same for every point: log Σ_k N(y; x_k, h²Σ_c(k)) over
-// the n kernels centred on the walkers x[0..n). u, v: d doubles of scratch each.
-double kde_log_density(const KdeProposal& q, const double* y, const double* x, std::size_t n, std::size_t d, double* u, double* v) {
-  double top = -INFINITY;
-  double sum = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t c = q.cluster[k];
-    for (std::size_t i = 0; i < d; ++i) v[i] = y[i] - x[k * d + i];
-    const double l = -0.5 * whiten(q.chol.data() + c * d * d, v, d, u) - q.log_det[c];
-    // A running log-sum-exp: the sum is kept relative to the largest term so far.
-    if (l > top) {
-      sum = sum * std::exp(top - l) + 1.0;
-      top = l;
-    } else {
-      sum += std::exp(l - top);
-    }
-  }
-  return top + std::log(sum);
-}
-
 }  // namespace
 
 std::uint64_t sampler_stream_key(std::uint64_t seed, std::uint64_t ensemble, std::uint64_t step, std::uint64_t walker) {
@@ -243,7 +56,7 @@ struct EnsembleSampler::Ensemble {
   std::vector<std::uint64_t> init_outside;
   std::vector<std::uint64_t> init_failed;
   std::vector<char> placed;
-  KdeProposal kde;                          // the KDE move's q for the half being moved, from the other half
+  KdeProposal kde;                  // the KDE move's q for the half being moved, from the other half
   std::vector<double> kde_scratch;  // walkers × 2 dim: each walker's own scratch
 
   // This run's scratch and counters for `walkers` walkers, each placed already or not.
@@ -254,7 +67,7 @@ struct EnsembleSampler::Ensemble {
     init_outside.assign(walkers, 0);
     init_failed.assign(walkers, 0);
     placed.assign(walkers, walkers_placed ? 1 : 0);
-    kde.resize(walkers / 2, dim);
+    resize(kde, walkers / 2, dim);
     kde_scratch.assign(walkers * 2 * dim, 0.0);
   }
 };
@@ -520,15 +333,8 @@ void EnsembleSampler::move_half(Ensemble& E, std::size_t k, std::size_t h, bool 
   const double* xj = E.d.state_theta.data() + j * dim_;
   double log_factor = 0.0;  // log of the proposal's factor in the acceptance ratio
   if (m == Move::Kde) {
-    // Y ~ q: the kernel of partner j, Y = X_j + L·n with n standard normal.
-    double* n = E.kde_scratch.data() + k * 2 * dim_;
-    const double* L = E.kde.chol.data() + E.kde.cluster[j - other] * dim_ * dim_;
-    for (std::size_t i = 0; i < dim_; ++i) n[i] = sample_standard_normal(g);
-    for (std::size_t i = 0; i < dim_; ++i) {
-      double s = xj[i];
-      for (std::size_t l = 0; l <= i; ++l) s += L[i * dim_ + l] * n[l];
-      y[i] = s;
-    }
+    // Y ~ q, from the kernel of partner j.
+    sample_kde(E.kde, E.d.state_theta.data() + other * dim_, j - other, dim_, g, E.kde_scratch.data() + k * 2 * dim_, y);
   } else if (m == Move::Jump) {
     // The second partner of a jump: uniform over the other half without j.
     std::size_t b = other + std::min(static_cast<std::size_t>(g.uniform01() * static_cast<double>(half - 1)), half - 2);
@@ -583,9 +389,13 @@ void EnsembleSampler::step() {
   const bool sampling = ensembles_.front().d.steps_done >= meta_.warmup_steps;
   for (std::size_t h = 0; h < 2; ++h) {
     if (meta_.kde_fraction > 0.0) {
+      // Each ensemble's q from its other half; the ensembles' fits are independent of each other.
       const std::size_t other = h == 0 ? half : 0;
-      for (Ensemble& E : ensembles_) {
-        fit_kde(E.kde, E.d.state_theta.data() + other * dim_, half, dim_);
+      auto fit = [&](std::size_t e) { fit_kde(ensembles_[e].kde, ensembles_[e].d.state_theta.data() + other * dim_, half, dim_); };
+      if (threads_ == 1) {
+        for (std::size_t e = 0; e < ensembles_.size(); ++e) fit(e);
+      } else {
+        arena_->arena.execute([&] { tbb::parallel_for(std::size_t{0}, ensembles_.size(), fit); });
       }
     }
     for_each_walker(half, [&](Ensemble& E, std::size_t i, void* ws) { move_half(E, h * half + i, h, sampling, ws); });

@@ -35,32 +35,39 @@
 namespace crashfit::inference {
 
 struct PosteriorDef {
-  std::size_t walkers = 0;          // W per ensemble; 0: 2·max(d, 4) for d free parameters
+  std::size_t walkers = 0;          // W per ensemble; 0: 20·d for d free parameters, at least 16
   std::uint64_t ensembles = 4;      // K independent ensembles (the chains R̂ compares)
-  std::uint64_t draws = 40000;      // stored draws in all: steps per ensemble = draws/(K·W)
-  std::uint64_t warmup_steps = 0;   // discarded steps per ensemble; 0: as many as the stored steps
+  std::uint64_t draws = 64000;      // stored draws in all: steps per ensemble = draws/(K·W)
+  std::uint64_t warmup_steps = 0;   // discarded steps per ensemble; 0: half the stored steps
   std::optional<double> target_ess; // end early when min(bulk, tail ESS) reaches it
   unsigned threads = 0;             // 0: oneTBB's default concurrency
   std::size_t predictive_draws = 200; // nearly independent draws simulated to rest for the predictive
   std::size_t prior_draws = 4000;     // prior draws for the prior's interval of every quantity
   double rhat_warn = 1.01;            // warn when a quantity's R̂ exceeds it
   double mode_jump_fraction = 0.1;    // share of DE-MCMC mode jumps (uncertainty::SamplerDef)
-  double kde_fraction = 0.0;          // share of KDE independence moves (uncertainty::SamplerDef)
+  double kde_fraction = 0.5;          // share of KDE independence moves (uncertainty::SamplerDef)
 };
-// walkers = 0 (2·max(d, 4): Goodman & Weare need W > d, emcee recommends W >= 2d, and a few more
-//   than 2d keep the stretch move from collapsing into a subspace in small d);
+// walkers = 0 (20·d, at least 16: the KDE move's proposal is a kernel density estimate of the other
+//   half, W/2 kernels in two clusters of more than d + 1 each, and its acceptance grows with the
+//   kernels: on the IPTM posterior (d = 5) the smallest bulk ESS at ~60000 evaluations measured a
+//   median of about 300 with 40 walkers, 390-1070 with 64 and 830-2110 with 96, docs/validation.md;
+//   Goodman & Weare need only W > d);
 // ensembles = 4 (Vehtari et al. 2021 recommend at least 4 chains for R̂);
-// draws = 40000 stored draws (about 80000 event evaluations with the warm-up: ~1 min of one core
-//   at the bundled scenario's ~0.7 ms per event; docs/performance.md);
-// warmup_steps = 0 (as many discarded steps as stored ones: starts dispersed over the prior need
-//   a burn-in of many autocorrelation times);
+// draws = 64000 stored draws (160 stored steps of 4 × 100 walkers for d = 5; about 55000 event
+//   evaluations with the warm-up, 16 s on 2 cores for the bundled scenario, docs/validation.md);
+// warmup_steps = 0 (half the stored steps: the KDE move's autocorrelation times on the IPTM
+//   posterior measured 10-75 steps, so 80 steps from starts dispersed over the prior are 1-8 of
+//   them; a run whose ensembles have not forgotten their starts shows it in R̂);
 // target_ess = none (the run ends on its draws);
 // predictive_draws = 200 (the predictive's 5-95 % band to about ±2 % in probability);
 // prior_draws = 4000 (the prior's 2.5/97.5 % quantiles to about ±0.5 % in probability);
 // rhat_warn = 1.01 (Vehtari et al. 2021);
 // mode_jump_fraction = 0.1 (ter Braak 2006's γ = 1 every 10th generation): the posterior of a
 //   reconstruction can have separate modes (the IPTM Chevy's steer either way, docs/validation.md),
-//   between which the stretch move alone does not carry walkers.
+//   between which the stretch move alone does not carry walkers;
+// kde_fraction = 0.5 (emcee 3's KDEMove, uncertainty::SamplerDef): its proposals land in every mode
+//   that holds walkers, with kernels of each mode's own shape; with the remaining 0.4 of stretch
+//   moves, which are affine invariant within a mode.
 // The in-class values are these defaults, and posterior_defaults() returns PosteriorDef{}.
 PosteriorDef posterior_defaults();
 

@@ -93,11 +93,9 @@ struct SamplerDef {
 // walker's move keeps p invariant given the other half, as the stretch move does (Foreman-Mackey
 // et al. 2013, §3). Where a mode jump needs two partners in two modes and modes of one shape, a KDE
 // proposal lands in any mode that holds walkers of the other half, in proportion to them, and the
-// ratio corrects the proportion. The kernels: the other half is split in two by 2-means (kept
-// when each part has more than d + 1 walkers), and each part's kernels have its sample covariance
-// times Scott's factor n_c^(−2/(d+4)) (Scott, "Multivariate Density Estimation", 1992, eq. 6.42;
-// scipy's gaussian_kde default), so each of two modes gets kernels of its own shape. With too few
-// walkers for a covariance that is positive definite, a KDE move is a stretch move;
+// ratio corrects the proportion. The kernels come in up to two clusters by 2-means, each with its
+// own covariance, so that each of two modes gets kernels of its own shape (kde_proposal.h). With
+// too few walkers for a covariance that is positive definite, a KDE move is a stretch move;
 // init_attempts = 1000 candidate starts per walker before the run reports InitFailed;
 // ball_truncation_sd = 3 (a ball start's normal is cut at ±3 sd, so a start stays near the point);
 // ess_check_every = 100 stored steps between checks of the target ESS.
