@@ -313,10 +313,10 @@ void EnsembleSampler::move_half(Ensemble& E, std::size_t k, std::size_t h, bool 
   const std::size_t other = h == 0 ? half : 0;
   const double a = meta_.stretch_a;
   Stream g(sampler_stream_key(meta_.seed, E.d.index, E.d.steps_done, k));
+  double* xk = E.d.state_theta.data() + k * dim_;
   // The move's choice takes a uniform of its own only when a move other than the stretch is on,
   // so that the stretch-only sampler keeps its streams, and a sampler without KDE moves those it
   // had before they existed.
-  double* xk = E.d.state_theta.data() + k * dim_;
   enum class Move { Stretch, Jump, Kde };
   Move m = Move::Stretch;
   if (meta_.mode_jump_fraction > 0.0 || meta_.kde_fraction > 0.0) {
