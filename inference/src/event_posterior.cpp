@@ -407,8 +407,9 @@ EventPosterior summarise_event_posterior(const optimizer::FitProblem& p, const P
     r.probabilities.push_back({st, uncertainty::estimate_probability(indicator, layout)});
   }
 
-  // One warning for every quantity whose ensembles disagree (a constant, such as the speed of a
-  // vehicle at rest, has no R̂).
+  // One warning naming every quantity whose R̂ exceeds the bound (a constant, such as the speed of a
+  // vehicle at rest, has no R̂). R̂ ≈ √(1 + τ/n) for halves of n steps even at stationarity, so a
+  // short run warns though its MCSEs are close (docs/validation.md, "Are the ESS and the MCSE right").
   std::string unconverged;
   for (const auto* list : {&r.parameters, &r.derived}) {
     for (const QuantityResult& q : *list) {
@@ -418,8 +419,9 @@ EventPosterior summarise_event_posterior(const optimizer::FitProblem& p, const P
     }
   }
   if (!unconverged.empty()) {
-    r.warnings.push_back("R̂ > " + units::format_number(def.rhat_warn, 3) + " (the ensembles disagree, so the intervals are "
-                         "not yet the posterior's; run more --draws): " + unconverged);
+    r.warnings.push_back("R̂ > " + units::format_number(def.rhat_warn, 3) + " (the ensembles have not yet run long enough "
+                         "to show that they agree, so the intervals and the ESS may still change; run more --draws): " +
+                         unconverged);
   }
   r.part = std::move(part);
   return r;
