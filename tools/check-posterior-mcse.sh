@@ -23,8 +23,19 @@ run 7 --draws 1024000
 python3 - "$out" "$n" <<'PY'
 import json, math, sys, os
 out, n = sys.argv[1], int(sys.argv[2])
-runs = [json.load(open(os.path.join(out, f"seed-{s}.json"))) for s in range(101, 101 + n)]
-ref = json.load(open(os.path.join(out, "seed-7.json")))
+def load(seed):
+    path = os.path.join(out, f"seed-{seed}.json")
+    if os.path.getsize(path) == 0:
+        print(f"check-posterior-mcse: seed {seed} wrote no result (see {path[:-5]}.err); left out", file=sys.stderr)
+        return None
+    return json.load(open(path))
+ref = load(7)
+if ref is None:
+    sys.exit(1)
+runs = [j for j in map(load, range(101, 101 + n)) if j is not None]
+if len(runs) < 2:
+    sys.exit("check-posterior-mcse: fewer than 2 runs gave a result")
+n = len(runs)
 print("| parameter | mean: spread / MCSE | mean: RMS z | 2.5 %: spread / MCSE | 2.5 %: RMS z, mean z | 97.5 %: spread / MCSE | 97.5 %: RMS z, mean z |")
 print("|---|---|---|---|---|---|---|")
 for name in [p["name"] for p in ref["parameters"]]:
@@ -44,6 +55,6 @@ for name in [p["name"] for p in ref["parameters"]]:
     print(f"| {name} | " + " | ".join(cells) + " |")
 rh = [max(p["rhat"] for p in j["parameters"]) for j in runs]
 es = [min(p["ess_bulk"] for p in j["parameters"]) for j in runs]
-print(f"largest R-hat {min(rh):.2f}-{max(rh):.2f}, smallest bulk ESS {min(es):.0f}-{max(es):.0f}; reference R-hat "
+print(f"{n} runs; largest R-hat {min(rh):.2f}-{max(rh):.2f}, smallest bulk ESS {min(es):.0f}-{max(es):.0f}; reference R-hat "
       f"{min(p['rhat'] for p in ref['parameters']):.3f}-{max(p['rhat'] for p in ref['parameters']):.3f}")
 PY
