@@ -104,7 +104,7 @@ void BM_FitKde(benchmark::State& state) {
   for (int rep = 0; rep < 7; ++rep) {
     const int evals = 20000;
     double sink = 0.0;
-    fit_kde(q, x.data(), n, d);
+    fit_kde(q, x.data(), n, d, 1.0);
     const auto t0 = std::chrono::steady_clock::now();
     for (int e = 0; e < evals; ++e) {
       y[1] = 1e-6 * e;
@@ -117,7 +117,7 @@ void BM_FitKde(benchmark::State& state) {
   const double density_ns = times[3];
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
-    fit_kde(q, x.data(), n, d);
+    fit_kde(q, x.data(), n, d, 1.0);
     benchmark::DoNotOptimize(q.clusters);
   }
   const double fit_ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
@@ -127,5 +127,55 @@ void BM_FitKde(benchmark::State& state) {
   state.counters["x_density"] = fit_ns / density_ns;
 }
 BENCHMARK(BM_FitKde)->Unit(benchmark::kMicrosecond);
+
+// The sampling phase's q (SamplerDef::warmup_kernels): 1000 kernels in 5-D, as the IPTM default
+// keeps (100 walkers at 10 warm-up steps), in two groups. Timed: one density at a point, what a
+// KDE move of the sampling phase does once (q(X_k) is kept per walker). The baseline, measured in
+// the same run, is the density of the other half's 50 kernels (the warm-up's); `x_half` is the
+// ratio, and `fit_us` the one fit per ensemble at the end of the warm-up.
+void BM_WarmupKdeDensity(benchmark::State& state) {
+  const std::size_t n = 1000, half = 50, d = 5;
+  Stream g(12);
+  std::vector<double> x(n * d);
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t i = 0; i < d; ++i) x[k * d + i] = (i == 0 && k % 5 < 3 ? -1.0 : 1.0) * 3.0 + sample_standard_normal(g);
+  }
+  KdeProposal q, h;
+  resize(q, n, d);
+  resize(h, half, d);
+  const auto f0 = std::chrono::steady_clock::now();
+  fit_kde(q, x.data(), n, d, 1.5);
+  const double fit_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - f0).count();
+  fit_kde(h, x.data(), half, d, 1.5);
+  std::vector<double> u(d), v(d), y(d, 0.5);
+  std::vector<double> times;
+  for (int rep = 0; rep < 7; ++rep) {
+    const int evals = 20000;
+    double sink = 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int e = 0; e < evals; ++e) {
+      y[1] = 1e-6 * e;
+      sink += kde_log_density(h, y.data(), x.data(), half, d, u.data(), v.data());
+    }
+    benchmark::DoNotOptimize(sink);
+    times.push_back(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / evals);
+  }
+  std::sort(times.begin(), times.end());
+  const double half_ns = times[3];
+  const auto t0 = std::chrono::steady_clock::now();
+  double sink = 0.0;
+  for (auto _ : state) {
+    y[1] += 1e-9;
+    sink += kde_log_density(q, y.data(), x.data(), n, d, u.data(), v.data());
+  }
+  benchmark::DoNotOptimize(sink);
+  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
+                    static_cast<double>(state.iterations());
+  state.counters["clusters"] = static_cast<double>(q.clusters);
+  state.counters["half_ns"] = half_ns;
+  state.counters["x_half"] = ns / half_ns;
+  state.counters["fit_us"] = fit_us;
+}
+BENCHMARK(BM_WarmupKdeDensity)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -72,6 +72,10 @@ TEST(PosteriorCommand, JsonHasTheIssuesKeysAndShardsMergeIntoTheSingleRun) {
     std::vector<std::string> args = {"posterior", kIptm, "--draws", "320", "--walkers", "10", "--warmup", "10", "--shard", shard, "--threads", "1"};
     const CliRun s = run(args);
     ASSERT_EQ(s.code, 0) << s.err;
+    // The part carries the sampling phase's KDE kernels: the warm-up's last 5 steps of 10 walkers.
+    const nlohmann::json pj = nlohmann::json::parse(s.out);
+    EXPECT_EQ(pj["warmup_kernels"].get<std::uint64_t>(), 1024u);
+    EXPECT_EQ(pj["runs"][0]["kernels"].size(), 5u * 10u * 5u);
     const std::string part = (dir / (std::string("part") + shard[0] + ".json")).string();
     std::ofstream(part) << s.out;
     merge.push_back(part);
@@ -117,6 +121,7 @@ TEST(PosteriorCommand, BadInputIsExitTwoAndNamesTheKey) {
   expect_bad({"posterior", kIptm, "--draws", "320", "--walkers", "10", "--shard", "0/2", "--json"}, "--shard");
   expect_bad({"posterior", kIptm, "--draws", "320", "--walkers", "10", "--mode-jumps", "0.6", "--kde-moves", "0.5"},
              "posterior.kde_fraction");
+  expect_bad({"posterior", kIptm, "--draws", "320", "--warmup-kernels", "-1"}, "--warmup-kernels");
   const std::string no_source = variant("no_source", "", "bounds = [0.55, 0.9]", "bounds = [0.55, 0.9]\nprior = \"normal\"\nprior_mean = 0.75\nprior_sd = 0.05");
   expect_bad({"posterior", no_source, "--draws", "320"}, "prior_source");
   const std::string mode = variant("mode", "", "bounds = [0.55, 0.9]",

@@ -246,8 +246,9 @@ TEST(EventPosterior, DefaultsAreTheInClassValues) {
   expect_default<std::size_t>(in_class.predictive_draws, fn.predictive_draws, 200, "predictive_draws");
   expect_default<std::size_t>(in_class.prior_draws, fn.prior_draws, 4000, "prior_draws");
   expect_default(in_class.rhat_warn, fn.rhat_warn, 1.01, "rhat_warn");
-  expect_default(in_class.mode_jump_fraction, fn.mode_jump_fraction, 0.1, "mode_jump_fraction");
-  expect_default(in_class.kde_fraction, fn.kde_fraction, 0.5, "kde_fraction");
+  expect_default(in_class.mode_jump_fraction, fn.mode_jump_fraction, 0.0, "mode_jump_fraction");
+  expect_default(in_class.kde_fraction, fn.kde_fraction, 1.0, "kde_fraction");
+  expect_default<std::uint64_t>(in_class.warmup_kernels, fn.warmup_kernels, 1024, "warmup_kernels");
 }
 
 }  // namespace inference_event_posterior_test

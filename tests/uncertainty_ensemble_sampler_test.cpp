@@ -600,6 +600,9 @@ TEST(EnsembleSampler, KdeMovesKeepTheSlidePosterior) {
     c.walkers = walkers;
     c.steps = walkers == 32 ? 2000 : 16000;
     c.def.kde_fraction = 0.5;
+    // emcee 3's KDEMove as published: kernels on the other half throughout, Scott's bandwidth.
+    c.def.warmup_kernels = 0;
+    c.def.kde_bandwidth = 1.0;
     const PosteriorPart p = run_sampler(slide.target, c);
     const Summary s = summarise_parameter(p, 0);
     // Measured, 32 walkers: mean 17.1356 (MCSE 0.0020), quantiles within 1.8 MCSE, sd 0.4327;
@@ -634,6 +637,9 @@ TEST(EnsembleSampler, KdeMovesGiveModesOfDifferentShapesTheirWeights) {
   const Target t = two_shapes();
   SamplerConfig cfg = config(7, 32, 4, 500, 1500, 2);
   cfg.def.kde_fraction = 0.5;
+  // emcee 3's KDEMove as published: kernels on the other half throughout, Scott's bandwidth.
+  cfg.def.warmup_kernels = 0;
+  cfg.def.kde_bandwidth = 1.0;
   double mcse = 0.0;
   const PosteriorPart p = run_sampler(t, cfg);
   const double share = share_right(p, &mcse);
@@ -673,6 +679,9 @@ TEST(EnsembleSampler, KdeMovesKeepACorrelatedNormal) {
   };
   SamplerConfig cfg = config(5, 16, 4, 300, 3000, 2);
   cfg.def.kde_fraction = 0.5;
+  // emcee 3's KDEMove as published: kernels on the other half throughout, Scott's bandwidth.
+  cfg.def.warmup_kernels = 0;
+  cfg.def.kde_bandwidth = 1.0;
   const PosteriorPart p = run_sampler(t, cfg);
   const Summary sx = summarise_parameter(p, 0), sy = summarise_parameter(p, 1);
   EXPECT_NEAR(sx.mean, 1.0, 4.0 * sx.mcse_mean);   // measured 1.0099 (MCSE 0.0062)
@@ -682,6 +691,124 @@ TEST(EnsembleSampler, KdeMovesKeepACorrelatedNormal) {
   // The 2.5 and 97.5 % quantiles of x: 1 ± 1.95996 (measured 1.5 and 0.4 MCSE away).
   EXPECT_NEAR(sx.quantiles[0], 1.0 - 1.959964, 4.0 * sx.mcse_quantiles[0]);
   EXPECT_NEAR(sx.quantiles[4], 1.0 + 1.959964, 4.0 * sx.mcse_quantiles[4]);
+}
+
+// The sampling phase's kernels are the states of the warm-up's second half: with W = 16 walkers,
+// w = 40 warm-up steps and at most 64 kernels, 4 states per walker at every 5th step back from
+// the last (steps 40, 35, 30, 25); none without KDE moves or with warmup_kernels = 0; and they
+// stay as they are through the sampling phase.
+TEST(EnsembleSampler, TheFixedKernelsAreTheWarmupsSecondHalf) {
+  const Target t = two_shapes();
+  SamplerConfig cfg = config(3, 16, 2, 40, 20, 1);
+  cfg.def.kde_fraction = 1.0;
+  cfg.def.warmup_kernels = 64;
+  EnsembleSampler s(t, cfg);
+  ASSERT_TRUE(s.ready());
+  std::vector<double> at25, at40;
+  for (int i = 0; i < 40; ++i) {
+    s.step();
+    const PosteriorPart p = s.part();
+    if (s.steps_done() == 24) {
+      EXPECT_TRUE(p.runs[1].kernels.empty());
+    } else if (s.steps_done() == 25) {
+      at25 = p.runs[1].state_theta;
+    } else if (s.steps_done() == 39) {
+      EXPECT_EQ(p.runs[1].kernels.size(), 3u * 16u * 2u);
+    }
+  }
+  const PosteriorPart end = s.part();
+  at40 = end.runs[1].state_theta;
+  const std::vector<double>& k = end.runs[1].kernels;
+  ASSERT_EQ(k.size(), 64u * 2u);
+  EXPECT_TRUE(std::equal(at25.begin(), at25.end(), k.begin()));
+  EXPECT_TRUE(std::equal(at40.begin(), at40.end(), k.end() - 32));
+  for (int i = 0; i < 10; ++i) s.step();
+  EXPECT_TRUE(s.part().runs[1].kernels == k);
+  EXPECT_EQ(end.warmup_kernels, 64u);
+  cfg.def.kde_fraction = 0.0;
+  EXPECT_EQ(run_sampler(t, cfg).warmup_kernels, 0u);
+  EXPECT_TRUE(run_sampler(t, cfg).runs[0].kernels.empty());
+  cfg.def.kde_fraction = 1.0;
+  cfg.def.warmup_kernels = 0;
+  EXPECT_TRUE(run_sampler(t, cfg).runs[0].kernels.empty());
+}
+
+// With the warm-up's kernels (the default) and KDE moves only, the slide's posterior is still the
+// quadrature's, and the modes of two_shapes get their weights and moments; the fixed kernels give
+// the share of the right mode a smaller MCSE than the other half's over the same run.
+TEST(EnsembleSampler, FixedKernelsKeepThePosterior) {
+  const std::array<double, 5> table{16.27821, 16.42007, 17.14149, 17.83370, 17.96326};
+  SlideTarget slide;
+  SamplerConfig c = slide_config(2);
+  c.steps = 2000;
+  c.def.kde_fraction = 1.0;
+  const PosteriorPart p = run_sampler(slide.target, c);
+  const Summary s = summarise_parameter(p, 0);
+  // Measured: mean 17.13663 (MCSE 0.00090, 0.6 MCSE off; ESS 225324 of 256000 draws), quantiles
+  // within 1.3 MCSE, sd 0.42944.
+  EXPECT_NEAR(s.mean, 17.13609, 4.0 * s.mcse_mean);
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(s.quantiles[k], table[k], 4.0 * s.mcse_quantiles[k]) << k;
+  EXPECT_NEAR(s.sd, 0.42982, 4.0 * s.sd / std::sqrt(2.0 * s.ess_mean));
+
+  const Target t = two_shapes();
+  SamplerConfig cfg = config(7, 32, 4, 500, 1500, 2);
+  cfg.def.kde_fraction = 1.0;
+  double mcse = 0.0;
+  const PosteriorPart q = run_sampler(t, cfg);
+  const double share = share_right(q, &mcse);
+  EXPECT_NEAR(share, 0.7, 4.0 * mcse) << "mcse " << mcse;  // measured 0.7000, mcse 0.0012
+  const std::vector<double> x = parameter_draws(q, 0), y = parameter_draws(q, 1);
+  double n = 0, sx = 0, sxx = 0, sy = 0, syy = 0, sxy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (x[i] > 0.0) ++n, sx += x[i], sxx += x[i] * x[i], sy += y[i], syy += y[i] * y[i], sxy += x[i] * y[i];
+  }
+  const double mx = sx / n, my = sy / n, vx = sxx / n - mx * mx, vy = syy / n - my * my;
+  EXPECT_NEAR(mx, 4.0, 0.03);                                         // measured 4.0005
+  EXPECT_NEAR(std::sqrt(vx), 0.8, 0.03);                              // measured 0.7972
+  EXPECT_NEAR((sxy / n - mx * my) / std::sqrt(vx * vy), 0.8, 0.02);  // measured 0.7981
+  cfg.def.warmup_kernels = 0;
+  double mcse_other = 0.0;
+  share_right(run_sampler(t, cfg), &mcse_other);
+  EXPECT_GT(mcse_other, 1.3 * mcse) << mcse_other << " " << mcse;  // measured 0.0025: 2.1 times
+}
+
+// A run with the warm-up's kernels continues, and merges from shards through their JSON, into
+// exactly the single longer run: the kernels travel with the part. The kernels' count and the
+// bandwidth are part of the identity, and a part whose kernels are not whole points is refused.
+TEST(EnsembleSampler, FixedKernelsContinueAndMergeBitForBit) {
+  const Target t = two_shapes();
+  SamplerConfig cfg = config(9, 16, 4, 60, 120, 2);
+  cfg.def.kde_fraction = 1.0;
+  cfg.def.warmup_kernels = 200;
+  const PosteriorPart longer = run_sampler(t, cfg);
+  ASSERT_FALSE(longer.runs[0].kernels.empty());
+  cfg.steps = 50;
+  const PosteriorPart shorter = run_sampler(t, cfg);
+  EXPECT_TRUE(same_result(continue_sampler(t, part_from_json(part_to_json(shorter), "s.json"), 70, 1), longer));
+  cfg.steps = 120;
+  cfg.ensemble_count = 2;
+  const PosteriorPart a = run_sampler(t, cfg);
+  cfg.first_ensemble = 2;
+  const PosteriorPart b = run_sampler(t, cfg);
+  EXPECT_TRUE(same_result(merge_parts({part_from_json(part_to_json(a), "a.json"), part_from_json(part_to_json(b), "b.json")},
+                                      {"a.json", "b.json"}),
+                          longer));
+  cfg.def.kde_bandwidth = 1.0;
+  EXPECT_THROW(merge_parts({a, run_sampler(t, cfg)}, {"a", "b"}), InputError);
+  cfg.def.kde_bandwidth = 1.5;
+  cfg.def.warmup_kernels = 100;
+  EXPECT_THROW(merge_parts({a, run_sampler(t, cfg)}, {"a", "b"}), InputError);
+  cfg.def.kde_bandwidth = 0.0;
+  EXPECT_THROW(run_sampler(t, cfg), InputError);
+  std::string text = part_to_json(a);
+  const std::size_t at = text.find("\"kernels\":[") + 11;
+  text.insert(at, "0.5,");
+  try {
+    part_from_json(text, "a.json");
+    ADD_FAILURE() << "read kernels that are not whole points";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("runs[0].kernels"), std::string::npos) << e.what();
+  }
 }
 
 TEST(EnsembleSampler, KdeMovesAreBitIdenticalForAnyThreadCountAndAllocateNothing) {
@@ -762,6 +889,8 @@ TEST(EnsembleSampler, DefaultsAreTheInClassValues) {
   expect_default(in_class.stretch_a, fn.stretch_a, 2.0, "stretch_a");
   expect_default(in_class.mode_jump_fraction, fn.mode_jump_fraction, 0.0, "mode_jump_fraction");
   expect_default(in_class.kde_fraction, fn.kde_fraction, 0.0, "kde_fraction");
+  expect_default(in_class.kde_bandwidth, fn.kde_bandwidth, 1.5, "kde_bandwidth");
+  expect_default<std::uint64_t>(in_class.warmup_kernels, fn.warmup_kernels, 1024, "warmup_kernels");
   expect_default(in_class.init_attempts, fn.init_attempts, 1000, "init_attempts");
   expect_default(in_class.ball_truncation_sd, fn.ball_truncation_sd, 3.0, "ball_truncation_sd");
   expect_default<std::uint64_t>(in_class.ess_check_every, fn.ess_check_every, 100, "ess_check_every");

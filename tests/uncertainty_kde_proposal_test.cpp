@@ -34,7 +34,7 @@ TEST(KdeProposal, TwoGroupsApartAreTheTwoClusters) {
   const std::vector<double> x = two_groups(n, 12);
   KdeProposal q;
   resize(q, n, d);
-  fit_kde(q, x.data(), n, d);
+  fit_kde(q, x.data(), n, d, 1.0);
   ASSERT_EQ(q.clusters, 2u);
   // Every walker of the first 12 in one cluster, the other 8 in the other.
   for (std::size_t k = 1; k < n; ++k) EXPECT_EQ(q.cluster[k] == q.cluster[0], k < 12) << k;
@@ -44,42 +44,44 @@ TEST(KdeProposal, TwoGroupsApartAreTheTwoClusters) {
   EXPECT_NEAR(q.centre[q.cluster[n - 1] * d], 1.0, 0.1);
   // With fewer than d + 2 walkers in a group, the split is refused and one cluster is kept.
   const std::vector<double> few = two_groups(n, 4);
-  fit_kde(q, few.data(), n, d);
+  fit_kde(q, few.data(), n, d, 1.0);
   EXPECT_EQ(q.clusters, 1u);
   // And d + 1 walkers in all have no covariance to fit.
   KdeProposal none;
   resize(none, 4, d);
-  fit_kde(none, x.data(), 4, d);
+  fit_kde(none, x.data(), 4, d, 1.0);
   EXPECT_EQ(none.clusters, 0u);
 }
 
 // 1-D, 4 walkers (one cluster: a split needs more than 2 in each): q(y) ∝ Σ_k exp(−(y − x_k)²/(2s²))
-// with s² = h²σ², σ² the sample variance and h² = 4^(−2/5).
+// with s² = b²h²σ², σ² the sample variance, h² = 4^(−2/5) and b the bandwidth's scale (1 and 1.5).
 TEST(KdeProposal, TheDensityIsTheKernelMixture) {
   const std::vector<double> x = {0.3, 1.1, 1.9, 4.0};
-  KdeProposal q;
-  resize(q, 4, 1);
-  fit_kde(q, x.data(), 4, 1);
-  ASSERT_EQ(q.clusters, 1u);
-  const double mean = (0.3 + 1.1 + 1.9 + 4.0) / 4.0;
-  double var = 0.0;
-  for (double v : x) var += (v - mean) * (v - mean) / 3.0;
-  const double s2 = std::pow(4.0, -0.4) * var;
-  auto direct = [&](double y) {
-    double sum = 0.0;
-    for (double v : x) sum += std::exp(-(y - v) * (y - v) / (2.0 * s2));
-    return std::log(sum);
-  };
-  double u = 0.0, w = 0.0;
-  const double y0 = 1.0;
-  const double at_y0 = kde_log_density(q, &y0, x.data(), 4, 1, &u, &w);
-  for (double y : {-3.0, 0.0, 2.5, 4.0, 9.0}) {
-    // Differences, so the constant cancels; to rounding (measured within 2.3e-16).
-    EXPECT_NEAR(kde_log_density(q, &y, x.data(), 4, 1, &u, &w) - at_y0, direct(y) - direct(y0), 1e-12) << y;
+  for (double b : {1.0, 1.5}) {
+    KdeProposal q;
+    resize(q, 4, 1);
+    fit_kde(q, x.data(), 4, 1, b);
+    ASSERT_EQ(q.clusters, 1u);
+    const double mean = (0.3 + 1.1 + 1.9 + 4.0) / 4.0;
+    double var = 0.0;
+    for (double v : x) var += (v - mean) * (v - mean) / 3.0;
+    const double s2 = b * b * std::pow(4.0, -0.4) * var;
+    auto direct = [&](double y) {
+      double sum = 0.0;
+      for (double v : x) sum += std::exp(-(y - v) * (y - v) / (2.0 * s2));
+      return std::log(sum);
+    };
+    double u = 0.0, w = 0.0;
+    const double y0 = 1.0;
+    const double at_y0 = kde_log_density(q, &y0, x.data(), 4, 1, &u, &w);
+    for (double y : {-3.0, 0.0, 2.5, 4.0, 9.0}) {
+      // Differences, so the constant cancels; to rounding (measured within 2.3e-16).
+      EXPECT_NEAR(kde_log_density(q, &y, x.data(), 4, 1, &u, &w) - at_y0, direct(y) - direct(y0), 1e-12) << b << " " << y;
+    }
+    // Far in a tail the log-sum-exp keeps its value where the sum of exponentials underflows.
+    const double far = 400.0;
+    EXPECT_TRUE(std::isfinite(kde_log_density(q, &far, x.data(), 4, 1, &u, &w)));
   }
-  // Far in a tail the log-sum-exp keeps its value where the sum of exponentials underflows.
-  const double far = 400.0;
-  EXPECT_TRUE(std::isfinite(kde_log_density(q, &far, x.data(), 4, 1, &u, &w)));
 }
 
 // Draws of the 1-D mixture: mean x̄ and variance s² + (1/n)Σ(x_k − x̄)².
@@ -87,7 +89,7 @@ TEST(KdeProposal, DrawsHaveTheMixturesMoments) {
   const std::vector<double> x = {0.3, 1.1, 1.9, 4.0};
   KdeProposal q;
   resize(q, 4, 1);
-  fit_kde(q, x.data(), 4, 1);
+  fit_kde(q, x.data(), 4, 1, 1.0);
   const double mean = 1.825;
   double var = 0.0, spread = 0.0;
   for (double v : x) var += (v - mean) * (v - mean) / 3.0, spread += (v - mean) * (v - mean) / 4.0;
@@ -116,7 +118,7 @@ TEST(KdeProposal, AFitADrawAndADensityAllocateNothing) {
   std::vector<double> scratch(2 * d), y(d);
   Stream g(3);
   const long before = crashfit::test::allocations();
-  fit_kde(q, x.data(), n, d);
+  fit_kde(q, x.data(), n, d, 1.0);
   sample_kde(q, x.data(), 5, d, g, scratch.data(), y.data());
   const double l = kde_log_density(q, y.data(), x.data(), n, d, scratch.data(), scratch.data() + d);
   EXPECT_EQ(crashfit::test::allocations() - before, 0);

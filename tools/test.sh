@@ -62,7 +62,7 @@ sanitizer_skip+='|Cli\.FitWritesTheJsonAndTheReport'
 # EventPosterior's other tests and in PosteriorCommand.*.
 sanitizer_skip+='|EventPosterior\.NormalPriorAndRecordedSpeedGiveTheConjugatePosterior|EventPosterior\.ATargetsSigmaReplacesItsTolerance'
 sanitizer_skip+='|EventPosterior\.AnEstimatedYawInertiaHasTheMeasuredSpreadAsItsPrior|EventPosterior\.TheProbabilityOfAStatementIsTheShareOfDraws'
-# The event's calibration at CI's small N (95 s in the normal build): EventSbc's synthetic-evidence
+# The event's calibration at CI's small N (about 190 s in the normal build): EventSbc's synthetic-evidence
 # test and the posteriors above run the same code under the sanitizers.
 sanitizer_skip+='|EventSbc\.TheTboneCalibratesAtCisSmallN)$'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

@@ -27,6 +27,7 @@ struct PosteriorOptions : ScenarioOptions {
   double target_ess = 0.0;
   double mode_jumps = -1.0;  // -1: inference::posterior_defaults()
   double kde_moves = -1.0;   // -1: inference::posterior_defaults()
+  std::int64_t warmup_kernels = -1;  // -1: inference::posterior_defaults()
   std::vector<std::string> probabilities;
   std::string shard;
   std::vector<std::string> merge;
@@ -64,6 +65,7 @@ int run_posterior(const PosteriorOptions& o, std::ostream& out, std::ostream& er
   if (o.target_ess > 0.0) pd.target_ess = o.target_ess;
   if (o.mode_jumps >= 0.0) pd.mode_jump_fraction = o.mode_jumps;
   if (o.kde_moves >= 0.0) pd.kde_fraction = o.kde_moves;
+  if (o.warmup_kernels >= 0) pd.warmup_kernels = static_cast<std::uint64_t>(o.warmup_kernels);
   pd.threads = o.threads;
   std::vector<inference::Statement> statements;
   for (const std::string& text : o.probabilities) statements.push_back(inference::parse_statement(text, problem));
@@ -156,11 +158,15 @@ Command add_posterior_command(CLI::App& parent) {
   cmd->add_option("--target-ess", o->target_ess, "End when every parameter's bulk and tail ESS reach this (at most --draws)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--mode-jumps", o->mode_jumps,
-                  "Share of DE-MCMC mode jumps among the moves (ter Braak 2006; default 0.1, 0: the stretch move alone)")
+                  "Share of DE-MCMC mode jumps among the moves (ter Braak 2006; default 0)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--kde-moves", o->kde_moves,
-                  "Share of KDE independence moves among the moves (emcee 3's KDEMove; default 0.5, 0: none)")
+                  "Share of KDE independence moves among the moves (emcee 3's KDEMove; default 1; 0 with --mode-jumps 0: the stretch move alone)")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--warmup-kernels", o->warmup_kernels,
+                  "Kernels of the sampling phase's KDE moves, from the warm-up's second half (default 1024; 0: the "
+                  "other half's walkers, as emcee 3)")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000}));
   cmd->add_option("--probability", o->probabilities,
                   "The posterior probability of a statement about a parameter or derived quantity, e.g. \"buick.speed > 30 "
                   "mph\" (repeatable)");

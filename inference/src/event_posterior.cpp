@@ -270,6 +270,7 @@ uncertainty::SamplerConfig sampler_config(const optimizer::FitProblem& p, const 
   cfg.init.kind = uncertainty::InitKind::Prior;
   cfg.def.mode_jump_fraction = def.mode_jump_fraction;
   cfg.def.kde_fraction = def.kde_fraction;
+  cfg.def.warmup_kernels = def.warmup_kernels;
   for (const auto& q : p.parameters) cfg.names.push_back(q.name);
   return cfg;
 }

@@ -128,10 +128,19 @@ std::vector<std::string> probability_lines(const inference::EventPosterior& r) {
 std::string sampler_line(const inference::EventPosterior& r) {
   const uncertainty::PosteriorPart& part = r.part;
   const std::uint64_t stored = part.runs.empty() ? 0 : part.runs.front().stored_steps;
-  return "Affine-invariant ensemble sampler (Goodman & Weare 2010" +
-         (part.mode_jump_fraction > 0.0 ? ", with a share " + fixed(part.mode_jump_fraction, 2) + " of DE-MCMC mode jumps, ter Braak 2006"
-                                        : std::string()) +
-         (part.kde_fraction > 0.0 ? ", a share " + fixed(part.kde_fraction, 2) + " of KDE independence moves, emcee 3" : std::string()) +
+  // The shares of the moves, each with its source (uncertainty/ensemble_sampler.h).
+  const double stretch = 1.0 - part.mode_jump_fraction - part.kde_fraction;
+  const std::size_t kernels = part.runs.empty() || part.names.empty() ? 0 : part.runs.front().kernels.size() / part.names.size();
+  std::string moves;
+  const auto add = [&](double share, const std::string& what) {
+    if (share > 1e-12) moves += (moves.empty() ? "" : ", ") + fixed(share, 2) + " " + what;
+  };
+  add(part.kde_fraction, "KDE independence moves (emcee 3" +
+                             (kernels > 0 ? "; in the sampling phase from " + std::to_string(kernels) + " warm-up states per ensemble, Tierney 1994)"
+                                          : std::string(")")));
+  add(part.mode_jump_fraction, "DE-MCMC mode jumps (ter Braak 2006)");
+  add(stretch, "stretch moves (Goodman & Weare 2010)");
+  return "Ensemble sampler (" + moves +
          "): " + std::to_string(part.ensembles) + " ensembles of " +
          std::to_string(part.walkers) + " walkers, " + std::to_string(part.warmup_steps) + " warm-up and " +
          std::to_string(stored) + " stored steps, seed " + std::to_string(part.seed) + "; " + std::to_string(r.evaluations) +

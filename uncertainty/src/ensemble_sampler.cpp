@@ -40,6 +40,25 @@ std::string num(double x) {
   return buf;
 }
 
+// Which warm-up steps give the sampling phase's kernels: of the last ⌊w/2⌋ of the w warm-up steps,
+// every stride-th counted back from the last, so that no more than `kernels` states are kept
+// (at least the last step's). A state is kept after the step whose counter (steps done) is s.
+std::uint64_t kernel_stride(std::uint64_t warmup, std::size_t walkers, std::uint64_t kernels) {
+  const std::uint64_t per_step = std::max<std::uint64_t>(kernels / walkers, 1);
+  return (warmup / 2 + per_step - 1) / per_step;
+}
+bool keeps_kernels(std::uint64_t s, std::uint64_t warmup, std::size_t walkers, std::uint64_t kernels) {
+  const std::uint64_t span = warmup / 2;
+  if (kernels == 0 || span == 0 || s > warmup || s + span <= warmup) return false;
+  return (warmup - s) % kernel_stride(warmup, walkers, kernels) == 0;
+}
+// The number of steps kept: (w − s) takes the values 0 .. ⌊w/2⌋ − 1.
+std::uint64_t kernel_steps(std::uint64_t warmup, std::size_t walkers, std::uint64_t kernels) {
+  if (kernels == 0 || warmup / 2 == 0) return 0;
+  const std::uint64_t stride = kernel_stride(warmup, walkers, kernels);
+  return (warmup / 2 + stride - 1) / stride;
+}
+
 }  // namespace
 
 std::uint64_t sampler_stream_key(std::uint64_t seed, std::uint64_t ensemble, std::uint64_t step, std::uint64_t walker) {
@@ -57,6 +76,9 @@ struct EnsembleSampler::Ensemble {
   std::vector<std::uint64_t> init_failed;
   std::vector<char> placed;
   KdeProposal kde;                  // the KDE move's q for the half being moved, from the other half
+  KdeProposal fixed;                // the sampling phase's q, from the warm-up's kernels (d.kernels)
+  std::vector<double> log_q;        // walkers: log q(X_k) under `fixed`, while log_q_known[k]
+  std::vector<char> log_q_known;
   std::vector<double> kde_scratch;  // walkers × 2 dim: each walker's own scratch
 
   // This run's scratch and counters for `walkers` walkers, each placed already or not.
@@ -69,6 +91,17 @@ struct EnsembleSampler::Ensemble {
     placed.assign(walkers, walkers_placed ? 1 : 0);
     resize(kde, walkers / 2, dim);
     kde_scratch.assign(walkers * 2 * dim, 0.0);
+    log_q.assign(walkers, 0.0);
+    log_q_known.assign(walkers, 0);
+  }
+
+  // The sampling phase's q from the kernels, once they are all kept (a fit that fails, with too
+  // few kernels for a covariance, leaves the move to the other half).
+  void fit_fixed(std::size_t dim, double bandwidth) {
+    const std::size_t n = d.kernels.size() / dim;
+    resize(fixed, n, dim);
+    if (n > 0) fit_kde(fixed, d.kernels.data(), n, dim, bandwidth);
+    std::fill(log_q_known.begin(), log_q_known.end(), 0);
   }
 };
 
@@ -128,6 +161,9 @@ void validate(const Target& t, const SamplerConfig& c, std::size_t dim, std::uin
   if (!(c.def.kde_fraction >= 0.0 && c.def.mode_jump_fraction + c.def.kde_fraction <= 1.0)) {
     fail("posterior.kde_fraction", "the shares of mode jumps and KDE moves must each lie in [0, 1] and add up to at most 1, got " +
                                        num(c.def.mode_jump_fraction) + " and " + num(c.def.kde_fraction));
+  }
+  if (!(c.def.kde_bandwidth > 0.0) || !std::isfinite(c.def.kde_bandwidth)) {
+    fail("posterior.kde_bandwidth", "the KDE's bandwidth scale must be positive and finite, got " + num(c.def.kde_bandwidth));
   }
   if (c.def.init_attempts < 1) fail("posterior.init_attempts", "expected at least 1 attempt");
   if (c.target_ess && c.def.ess_check_every < 1) fail("posterior.ess_check_every", "expected at least 1 step");
@@ -192,6 +228,8 @@ EnsembleSampler::EnsembleSampler(const Target& target, const SamplerConfig& cfg)
   meta_.stretch_a = cfg.def.stretch_a;
   meta_.mode_jump_fraction = cfg.def.mode_jump_fraction;
   meta_.kde_fraction = cfg.def.kde_fraction;
+  meta_.warmup_kernels = cfg.def.kde_fraction > 0.0 ? cfg.def.warmup_kernels : 0;
+  meta_.kde_bandwidth = cfg.def.kde_bandwidth;
   meta_.init = cfg.init.kind;
   if (cfg.init.kind == InitKind::Ball) {
     meta_.init_centre = cfg.init.centre;
@@ -208,6 +246,10 @@ EnsembleSampler::EnsembleSampler(const Target& target, const SamplerConfig& cfg)
     E.d.state_theta.assign(cfg.walkers * dim_, 0.0);
     E.d.state_log_density.assign(cfg.walkers, 0.0);
     E.start_run(cfg.walkers, dim_, false);
+    // Room for the kernels and their fit, so that the step that fits them allocates nothing.
+    const std::size_t n = cfg.walkers * kernel_steps(meta_.warmup_steps, cfg.walkers, meta_.warmup_kernels);
+    E.d.kernels.reserve(n * dim_);
+    resize(E.fixed, n, dim_);
   }
   place_walkers(cfg.init);
 }
@@ -231,6 +273,7 @@ EnsembleSampler::EnsembleSampler(const Target& target, const PosteriorPart& from
     Ensemble& E = ensembles_[e];
     E.d = from.runs[e];
     E.start_run(from.walkers, dim_, true);
+    E.fit_fixed(dim_, meta_.kde_bandwidth);
   }
   ready_ = true;
 }
@@ -324,17 +367,24 @@ void EnsembleSampler::move_half(Ensemble& E, std::size_t k, std::size_t h, bool 
     if (c < meta_.mode_jump_fraction) {
       if (half >= 2) m = Move::Jump;
     } else if (c < meta_.mode_jump_fraction + meta_.kde_fraction) {
-      if (E.kde.clusters > 0) m = Move::Kde;
+      if ((sampling && E.fixed.clusters > 0) || E.kde.clusters > 0) m = Move::Kde;
     }
   }
-  const auto partner = [&] { return other + std::min(static_cast<std::size_t>(g.uniform01() * static_cast<double>(half)), half - 1); };
-  const std::size_t j = partner();
+  // The KDE move's q and its kernels: in the sampling phase the warm-up's, when they were fitted.
+  const bool fixed = m == Move::Kde && sampling && E.fixed.clusters > 0;
+  const KdeProposal& q = fixed ? E.fixed : E.kde;
+  const double* kernels = fixed ? E.d.kernels.data() : E.d.state_theta.data() + other * dim_;
+  const std::size_t n_kernels = fixed ? E.d.kernels.size() / dim_ : half;
+  const double u_partner = g.uniform01();
+  const auto pick = [](double u, std::size_t n) { return std::min(static_cast<std::size_t>(u * static_cast<double>(n)), n - 1); };
+  const std::size_t j = other + pick(u_partner, half);
   double* y = E.proposal.data() + k * dim_;
   const double* xj = E.d.state_theta.data() + j * dim_;
   double log_factor = 0.0;  // log of the proposal's factor in the acceptance ratio
+  double log_q_y = 0.0;
   if (m == Move::Kde) {
-    // Y ~ q, from the kernel of partner j.
-    sample_kde(E.kde, E.d.state_theta.data() + other * dim_, j - other, dim_, g, E.kde_scratch.data() + k * 2 * dim_, y);
+    // Y ~ q, from the kernel of a uniform pick (partner j, among the other half's).
+    sample_kde(q, kernels, fixed ? pick(u_partner, n_kernels) : j - other, dim_, g, E.kde_scratch.data() + k * 2 * dim_, y);
   } else if (m == Move::Jump) {
     // The second partner of a jump: uniform over the other half without j.
     std::size_t b = other + std::min(static_cast<std::size_t>(g.uniform01() * static_cast<double>(half - 1)), half - 2);
@@ -362,15 +412,22 @@ void EnsembleSampler::move_half(Ensemble& E, std::size_t k, std::size_t h, bool 
     return;
   }
   if (m == Move::Kde) {
-    // The independence proposal's q(X_k)/q(Y).
-    const double* xo = E.d.state_theta.data() + other * dim_;
+    // The independence proposal's q(X_k)/q(Y). Under the fixed q, q(X_k) is the one computed when
+    // the walker came to X_k, unless another move brought it there.
     double* u = E.kde_scratch.data() + k * 2 * dim_;
-    log_factor = kde_log_density(E.kde, xk, xo, half, dim_, u, u + dim_) - kde_log_density(E.kde, y, xo, half, dim_, u, u + dim_);
+    log_q_y = kde_log_density(q, y, kernels, n_kernels, dim_, u, u + dim_);
+    if (fixed && !E.log_q_known[k]) {
+      E.log_q[k] = kde_log_density(q, xk, kernels, n_kernels, dim_, u, u + dim_);
+      E.log_q_known[k] = 1;
+    }
+    log_factor = (fixed ? E.log_q[k] : kde_log_density(q, xk, kernels, n_kernels, dim_, u, u + dim_)) - log_q_y;
   }
   const double log_ratio = log_factor + ev.log_density - E.d.state_log_density[k];
   if (log_u < log_ratio) {
     std::copy_n(y, dim_, xk);
     E.d.state_log_density[k] = ev.log_density;
+    E.log_q[k] = log_q_y;
+    E.log_q_known[k] = fixed ? 1 : 0;
     ++c.accepted;
   }
 }
@@ -387,27 +444,39 @@ void EnsembleSampler::step() {
   assert(ready_ && !ensembles_.empty());
   const std::size_t half = meta_.walkers / 2;
   const bool sampling = ensembles_.front().d.steps_done >= meta_.warmup_steps;
+  // f(e) for every ensemble, in parallel: the ensembles' KDE fits are independent of each other.
+  auto each_ensemble = [&](auto&& f) {
+    if (threads_ == 1) {
+      for (std::size_t e = 0; e < ensembles_.size(); ++e) f(e);
+    } else {
+      arena_->arena.execute([&] { tbb::parallel_for(std::size_t{0}, ensembles_.size(), f); });
+    }
+  };
   for (std::size_t h = 0; h < 2; ++h) {
     if (meta_.kde_fraction > 0.0) {
-      // Each ensemble's q from its other half; the ensembles' fits are independent of each other.
+      // Each ensemble's q from its other half, unless the sampling phase has the warm-up's.
       const std::size_t other = h == 0 ? half : 0;
-      auto fit = [&](std::size_t e) { fit_kde(ensembles_[e].kde, ensembles_[e].d.state_theta.data() + other * dim_, half, dim_); };
-      if (threads_ == 1) {
-        for (std::size_t e = 0; e < ensembles_.size(); ++e) fit(e);
-      } else {
-        arena_->arena.execute([&] { tbb::parallel_for(std::size_t{0}, ensembles_.size(), fit); });
-      }
+      each_ensemble([&](std::size_t e) {
+        Ensemble& E = ensembles_[e];
+        if (!(sampling && E.fixed.clusters > 0)) fit_kde(E.kde, E.d.state_theta.data() + other * dim_, half, dim_, meta_.kde_bandwidth);
+      });
     }
     for_each_walker(half, [&](Ensemble& E, std::size_t i, void* ws) { move_half(E, h * half + i, h, sampling, ws); });
   }
+  bool fit_fixed = false;
   for (Ensemble& E : ensembles_) {
     ++E.d.steps_done;
+    if (keeps_kernels(E.d.steps_done, meta_.warmup_steps, meta_.walkers, meta_.warmup_kernels)) {
+      E.d.kernels.insert(E.d.kernels.end(), E.d.state_theta.begin(), E.d.state_theta.end());
+      fit_fixed = fit_fixed || E.d.steps_done == meta_.warmup_steps;
+    }
     if (sampling && (E.d.steps_done - meta_.warmup_steps) % meta_.thin == 0) {
       E.d.theta.insert(E.d.theta.end(), E.d.state_theta.begin(), E.d.state_theta.end());
       E.d.log_density.insert(E.d.log_density.end(), E.d.state_log_density.begin(), E.d.state_log_density.end());
       ++E.d.stored_steps;
     }
   }
+  if (fit_fixed) each_ensemble([&](std::size_t e) { ensembles_[e].fit_fixed(dim_, meta_.kde_bandwidth); });
 }
 
 std::uint64_t EnsembleSampler::steps_done() const { return ensembles_.empty() ? 0 : ensembles_.front().d.steps_done; }

@@ -39,8 +39,8 @@ double whiten(const double* chol, const double* v, std::size_t d, double* u) {
 }
 
 // The covariance factor of cluster c's kernels: h²Σ_c, with Σ_c the sample covariance of its n_c
-// walkers (divisor n_c − 1) and h = n_c^(−1/(d+4)) Scott's factor.
-bool fit_cluster(KdeProposal& q, const double* x, std::size_t n, std::size_t d, std::size_t c) {
+// walkers (divisor n_c − 1) and h = s·n_c^(−1/(d+4)), Scott's factor times the scale s.
+bool fit_cluster(KdeProposal& q, const double* x, std::size_t n, std::size_t d, std::size_t c, double s) {
   const std::size_t nc = q.size[c];
   if (nc <= d + 1) return false;
   double* mean = q.centre.data() + c * d;
@@ -49,7 +49,7 @@ bool fit_cluster(KdeProposal& q, const double* x, std::size_t n, std::size_t d, 
     for (std::size_t k = 0; k < n; ++k) if (q.cluster[k] == c) m += x[k * d + i];
     mean[i] = m / static_cast<double>(nc);
   }
-  const double h2 = std::pow(static_cast<double>(nc), -2.0 / (static_cast<double>(d) + 4.0));
+  const double h2 = s * s * std::pow(static_cast<double>(nc), -2.0 / (static_cast<double>(d) + 4.0));
   double* a = q.chol.data() + c * d * d;
   for (std::size_t i = 0; i < d; ++i) {
     for (std::size_t j = 0; j <= i; ++j) {
@@ -82,10 +82,10 @@ void resize(KdeProposal& q, std::size_t n, std::size_t d) {
   q.clusters = 0;
 }
 
-void fit_kde(KdeProposal& q, const double* x, std::size_t n, std::size_t d) {
+void fit_kde(KdeProposal& q, const double* x, std::size_t n, std::size_t d, double bandwidth) {
   std::fill(q.cluster.begin(), q.cluster.end(), 0);
   q.size[0] = n;
-  q.clusters = fit_cluster(q, x, n, d, 0) ? 1 : 0;
+  q.clusters = fit_cluster(q, x, n, d, 0, bandwidth) ? 1 : 0;
   if (q.clusters == 0) return;
   std::copy_n(q.chol.begin(), d * d, q.metric.begin());
   double* z = q.white.data();  // n × d: the walkers in the metric's whitened coordinates
@@ -138,14 +138,14 @@ void fit_kde(KdeProposal& q, const double* x, std::size_t n, std::size_t d) {
   }
   q.size[0] = q.size[1] = 0;
   for (std::size_t k = 0; k < n; ++k) ++q.size[q.cluster[k]];
-  if (q.size[0] > 0 && q.size[1] > 0 && fit_cluster(q, x, n, d, 0) && fit_cluster(q, x, n, d, 1)) {
+  if (q.size[0] > 0 && q.size[1] > 0 && fit_cluster(q, x, n, d, 0, bandwidth) && fit_cluster(q, x, n, d, 1, bandwidth)) {
     q.clusters = 2;
     return;
   }
   std::fill(q.cluster.begin(), q.cluster.end(), 0);
   q.size[0] = n;
   q.size[1] = 0;
-  q.clusters = fit_cluster(q, x, n, d, 0) ? 1 : 0;
+  q.clusters = fit_cluster(q, x, n, d, 0, bandwidth) ? 1 : 0;
 }
 
 void sample_kde(const KdeProposal& q, const double* x, std::size_t j, std::size_t d, Stream& g, double* n, double* y) {

@@ -15,7 +15,7 @@ namespace {
 using nlohmann::json;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr const char* kPartKind = "crashfit posterior part";
-constexpr int kPartFormat = 2;  // 2: kde_fraction
+constexpr int kPartFormat = 3;  // 2: kde_fraction; 3: kde_bandwidth, warmup_kernels, runs[].kernels
 
 // Bitwise equality of double arrays: a merge or a continuation must reproduce the very bits.
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
@@ -39,6 +39,8 @@ bool same_identity(const PosteriorPart& a, const PosteriorPart& b, std::string& 
   if (std::memcmp(&a.stretch_a, &b.stretch_a, sizeof(double)) != 0) return differ("stretch moves' a");
   if (std::memcmp(&a.mode_jump_fraction, &b.mode_jump_fraction, sizeof(double)) != 0) return differ("shares of mode jumps");
   if (std::memcmp(&a.kde_fraction, &b.kde_fraction, sizeof(double)) != 0) return differ("shares of KDE moves");
+  if (std::memcmp(&a.kde_bandwidth, &b.kde_bandwidth, sizeof(double)) != 0) return differ("KDE bandwidths");
+  if (a.warmup_kernels != b.warmup_kernels) return differ("numbers of warm-up kernels");
   if (a.init != b.init || !same_bits(a.init_centre, b.init_centre) || !same_bits(a.init_radius, b.init_radius)) {
     return differ("starts");
   }
@@ -49,7 +51,8 @@ bool same_draws(const EnsembleDraws& a, const EnsembleDraws& b) {
   return a.index == b.index && a.steps_done == b.steps_done && a.stored_steps == b.stored_steps &&
          same_bits(a.theta, b.theta) && same_bits(a.log_density, b.log_density) && a.warmup == b.warmup &&
          a.sampling == b.sampling && a.init_outside == b.init_outside && a.init_failed == b.init_failed &&
-         same_bits(a.state_theta, b.state_theta) && same_bits(a.state_log_density, b.state_log_density);
+         same_bits(a.state_theta, b.state_theta) && same_bits(a.state_log_density, b.state_log_density) &&
+         same_bits(a.kernels, b.kernels);
 }
 
 // JSON reading with errors that name the file and the key.
@@ -294,6 +297,7 @@ std::string part_to_json(const PosteriorPart& p) {
                     {"init_failed", e.init_failed},
                     {"state_theta", e.state_theta},
                     {"state_log_density", e.state_log_density},
+                    {"kernels", e.kernels},
                     {"theta", e.theta},
                     {"log_density", e.log_density}});
   }
@@ -310,6 +314,8 @@ std::string part_to_json(const PosteriorPart& p) {
                   {"stretch_a", p.stretch_a},
                   {"mode_jump_fraction", p.mode_jump_fraction},
                   {"kde_fraction", p.kde_fraction},
+                  {"kde_bandwidth", p.kde_bandwidth},
+                  {"warmup_kernels", p.warmup_kernels},
                   {"init", {{"kind", init_name(p.init)}, {"centre", p.init_centre}, {"radius", p.init_radius}}},
                   {"status", status_name(p.status)},
                   {"threads", p.threads},
@@ -354,6 +360,9 @@ PosteriorPart part_from_json(std::string_view text, const std::string& file) {
   if (!(p.kde_fraction >= 0.0 && p.mode_jump_fraction + p.kde_fraction <= 1.0)) {
     rd.fail("kde_fraction", "expected a share in [0, 1 − mode_jump_fraction]");
   }
+  p.kde_bandwidth = rd.number(j, "kde_bandwidth", "");
+  if (!(p.kde_bandwidth > 0.0) || !std::isfinite(p.kde_bandwidth)) rd.fail("kde_bandwidth", "expected a positive scale");
+  p.warmup_kernels = rd.u64(j, "warmup_kernels", "");
   const json& init = rd.at(j, "init", "");
   const std::string kind = rd.str(init, "kind", "init.");
   if (kind == "ball") p.init = InitKind::Ball;
@@ -387,6 +396,11 @@ PosteriorPart part_from_json(std::string_view text, const std::string& file) {
     e.init_failed = rd.u64(r, "init_failed", path);
     e.state_theta = rd.numbers(r, "state_theta", path);
     e.state_log_density = rd.numbers(r, "state_log_density", path);
+    e.kernels = rd.numbers(r, "kernels", path);
+    if (e.kernels.size() % d != 0 || e.kernels.size() / d > std::max<std::uint64_t>(p.warmup_kernels, p.walkers) ||
+        (p.warmup_kernels == 0 && !e.kernels.empty())) {
+      rd.fail(path + "kernels", "expected whole points of the parameters, at most warmup_kernels of them");
+    }
     e.theta = rd.numbers(r, "theta", path);
     e.log_density = rd.numbers(r, "log_density", path);
     if (e.state_theta.size() != p.walkers * d || e.state_log_density.size() != p.walkers) {

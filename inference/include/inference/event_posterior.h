@@ -44,30 +44,37 @@ struct PosteriorDef {
   std::size_t predictive_draws = 200; // nearly independent draws simulated to rest for the predictive
   std::size_t prior_draws = 4000;     // prior draws for the prior's interval of every quantity
   double rhat_warn = 1.01;            // warn when a quantity's R̂ exceeds it
-  double mode_jump_fraction = 0.1;    // share of DE-MCMC mode jumps (uncertainty::SamplerDef)
-  double kde_fraction = 0.5;          // share of KDE independence moves (uncertainty::SamplerDef)
+  double mode_jump_fraction = 0.0;    // share of DE-MCMC mode jumps (uncertainty::SamplerDef)
+  double kde_fraction = 1.0;          // share of KDE independence moves (uncertainty::SamplerDef)
+  std::uint64_t warmup_kernels = 1024; // the sampling phase's KDE kernels (uncertainty::SamplerDef)
 };
-// walkers = 0 (20·d, at least 16: the KDE move's proposal is a kernel density estimate of the other
-//   half, W/2 kernels in two clusters of more than d + 1 each, and its acceptance grows with the
-//   kernels: on the IPTM posterior (d = 5) the smallest bulk ESS at ~60000 evaluations measured a
-//   median of about 300 with 40 walkers, 390-1070 with 64 and 830-2110 with 96, docs/validation.md;
-//   Goodman & Weare need only W > d);
+// walkers = 0 (20·d, at least 16: in the warm-up the KDE move's proposal is a kernel density
+//   estimate of the other half, W/2 kernels in two clusters of more than d + 1 each, and its
+//   acceptance grows with the kernels: on the IPTM posterior (d = 5) the smallest bulk ESS at
+//   ~60000 evaluations measured a median of about 300 with 40 walkers, 390-1070 with 64 and
+//   830-2110 with 96 (before the warm-up's kernels); with the warm-up's kernels and KDE moves only,
+//   2626-7138 with 40 walkers, 5736-9274 with 60 and 8410-12182 with 100 (4 seeds each),
+//   docs/validation.md; Goodman & Weare need only W > d);
 // ensembles = 4 (Vehtari et al. 2021 recommend at least 4 chains for R̂);
-// draws = 64000 stored draws (160 stored steps of 4 × 100 walkers for d = 5; about 55000 event
+// draws = 64000 stored draws (160 stored steps of 4 × 100 walkers for d = 5; about 64000 event
 //   evaluations with the warm-up, 16 s on 2 cores for the bundled scenario, docs/validation.md);
-// warmup_steps = 0 (half the stored steps: the KDE move's autocorrelation times on the IPTM
-//   posterior measured 10-75 steps, so 80 steps from starts dispersed over the prior are 1-8 of
-//   them; a run whose ensembles have not forgotten their starts shows it in R̂);
+// warmup_steps = 0 (half the stored steps: on the IPTM posterior 80 steps from starts dispersed
+//   over the prior; its second half gives the sampling phase's KDE kernels; a run whose ensembles
+//   have not forgotten their starts shows it in R̂);
 // target_ess = none (the run ends on its draws);
 // predictive_draws = 200 (the predictive's 5-95 % band to about ±2 % in probability);
 // prior_draws = 4000 (the prior's 2.5/97.5 % quantiles to about ±0.5 % in probability);
 // rhat_warn = 1.01 (Vehtari et al. 2021);
-// mode_jump_fraction = 0.1 (ter Braak 2006's γ = 1 every 10th generation): the posterior of a
-//   reconstruction can have separate modes (the IPTM Chevy's steer either way, docs/validation.md),
-//   between which the stretch move alone does not carry walkers;
-// kde_fraction = 0.5 (emcee 3's KDEMove, uncertainty::SamplerDef): its proposals land in every mode
-//   that holds walkers, with kernels of each mode's own shape; with the remaining 0.4 of stretch
-//   moves, which are affine invariant within a mode.
+// mode_jump_fraction = 0 and kde_fraction = 1: every move is a KDE move (emcee 3's KDEMove in the
+//   warm-up, then an independence sampler on the warm-up's kernels, uncertainty::SamplerDef). Its
+//   proposals land in every mode that holds kernels, with kernels of each mode's own shape, so the
+//   mode jumps of DE-MCMC (ter Braak 2006) are not needed to carry walkers between the modes of the
+//   IPTM Chevy's steer (docs/validation.md). On the IPTM posterior (a), 4 seeds, the smallest bulk
+//   ESS was 8410-12182 with KDE moves only, 2469-6865 with 0.9 of them and 0.1 of stretch moves, and
+//   3649-7012 with 0.8 and 0.1 of mode jumps: a stretch move's proposal is local, and where the
+//   kernels already propose nearly independent points it only adds autocorrelation. The stretch
+//   move stays where a KDE cannot be fitted (too few walkers for a covariance), and on request;
+// warmup_kernels = 1024 (uncertainty::SamplerDef).
 // The in-class values are these defaults, and posterior_defaults() returns PosteriorDef{}.
 PosteriorDef posterior_defaults();
 

@@ -69,6 +69,12 @@ struct SamplerDef {
   // The share of moves that are independence proposals drawn from a kernel density estimate of
   // the other half (below), chosen by the same uniform.
   double kde_fraction = 0.0;
+  // The KDE's bandwidth: this times Scott's factor (kde_proposal.h).
+  double kde_bandwidth = 1.5;
+  // The sampling phase's KDE move draws from a kernel density estimate of at most this many states
+  // of the warm-up's second half, fixed for the whole sampling phase (below); 0: from the other
+  // half throughout, as emcee 3.
+  std::uint64_t warmup_kernels = 1024;
   int init_attempts = 1000;
   double ball_truncation_sd = 3.0;
   std::uint64_t ess_check_every = 100;
@@ -96,6 +102,29 @@ struct SamplerDef {
 // ratio corrects the proportion. The kernels come in up to two clusters by 2-means, each with its
 // own covariance, so that each of two modes gets kernels of its own shape (kde_proposal.h). With
 // too few walkers for a covariance that is positive definite, a KDE move is a stretch move;
+// kde_bandwidth = 1.5: Scott's factor is the bandwidth of least mean integrated squared error for
+// a normal density (Scott 1992, §6.3), the best estimate of p; an independence proposal is better
+// somewhat wider than p, since the chain sticks where q ≪ p (Tierney 1994, §2.3.3: it is
+// uniformly ergodic only when p/q is bounded). On the IPTM posterior (a) (docs/validation.md), at
+// 1024 warm-up kernels and KDE moves only, scales 1, 1.25, 1.5 and 2 gave a KDE acceptance of
+// 0.44, 0.40, 0.36, 0.23 and a smallest bulk ESS over four seeds of 8880 (one seed), 3232-10831,
+// 8410-12182, 2749-5060 (the smallest tail ESS 2982, 2176-6032, 2866-9390, 1942-3387); 0.5 gave
+// 0.23 and 120;
+// warmup_kernels = 1024. The other half's n = W/2 walkers are few kernels for a density in d
+// dimensions, and they move: the proposal follows the half. Once the warm-up has brought the
+// walkers to the posterior, the states of its second half (W walkers at up to ⌊w/2⌋ steps, at
+// most this many, at every stride-th step back from the last warm-up step) are a sample of it, and
+// a KDE of them, fitted once at the end of the warm-up and fixed for the whole sampling phase, is
+// the proposal of an independence Metropolis–Hastings chain for each walker (Tierney 1994): the
+// proposal depends on no other walker, the target stays invariant for any q, and the walkers'
+// draws are as nearly independent as q is close to p. Fitting a proposal in the warm-up and
+// freezing it for the draws is what Stan does with its step size and metric (Stan Reference
+// Manual, "HMC algorithm parameters", "Automatic parameter tuning"). On the IPTM posterior (a)
+// the fixed kernels gave a smallest bulk ESS of 8410-12182 against 1250-5439 with the other half
+// (4 seeds, KDE moves only, bandwidth 1.5), and R̂ 1.04-1.06 against 1.09-1.17, in 19 s against
+// 13.6 s; at 256 kernels the acceptance fell to 0.38 and the bulk ESS to 1747 (one seed), at 4000
+// it stayed (0.43, 5282) and the run took 50 % longer. The kernels are kept with the part
+// (PosteriorPart's runs[].kernels), so a continued or merged run has the very q of the single run;
 // init_attempts = 1000 candidate starts per walker before the run reports InitFailed;
 // ball_truncation_sd = 3 (a ball start's normal is cut at ±3 sd, so a start stays near the point);
 // ess_check_every = 100 stored steps between checks of the target ESS.

@@ -35,14 +35,14 @@ void resize(KdeProposal& q, std::size_t n, std::size_t d);
 // least within-cluster sum of squares (the first on a tie). The split is kept when both clusters
 // have more than d + 1 walkers and a positive definite covariance, else one cluster; no cluster
 // (clusters = 0) when even the whole covariance is not positive definite (n <= d + 1, or walkers in
-// a subspace). Each cluster's kernels have its sample covariance (divisor n_c − 1) times Scott's
-// factor n_c^(−2/(d+4)) (Scott, "Multivariate Density Estimation", 1992, eq. 6.42; scipy's
-// gaussian_kde default). Two clusters give each mode of a bimodal posterior kernels of its own
+// a subspace). Each cluster's kernels have its sample covariance (divisor n_c − 1) times h², with
+// h = bandwidth·n_c^(−1/(d+4)): Scott's factor (Scott, "Multivariate Density Estimation", 1992,
+// eq. 6.42; scipy's gaussian_kde default) times a scale (1: Scott's; SamplerDef::kde_bandwidth). Two clusters give each mode of a bimodal posterior kernels of its own
 // shape, where one cluster's kernels would span the gap between the modes. (One start from the two
 // walkers farthest apart found the IPTM posterior's two modes in 19 % of its halves, the best of all
 // pairs in all of them: the spread of the parameters the evidence leaves open dominates one start.)
 // Any q fitted to the other half keeps the target invariant: the fit sets only the move's efficiency.
-void fit_kde(KdeProposal& q, const double* x, std::size_t n, std::size_t d);
+void fit_kde(KdeProposal& q, const double* x, std::size_t n, std::size_t d, double bandwidth);
 
 // Y ~ q, from the kernel of walker j: Y = x_j + L_c(j)·n with n standard normal (d draws from g
 // into the scratch n).

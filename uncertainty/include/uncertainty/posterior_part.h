@@ -1,7 +1,7 @@
 #pragma once
 // The result of the ensemble sampler (ensemble_sampler.h) for some or all of a study's K
-// independent ensembles, as plain data: the stored draws of each ensemble, its move counts, and
-// where its walkers are now, with everything that identifies the study (the model's hash, the
+// independent ensembles, as plain data: the stored draws of each ensemble, its move counts, the
+// kernels of its sampling phase's KDE move, and where its walkers are now, with everything that identifies the study (the model's hash, the
 // seed, the parameters and their prior box, the walkers, K, the warm-up and thinning, the move's
 // a, the start). An ensemble's draws depend only on the study and the ensemble's index (its
 // random numbers are keyed by (seed, ensemble, step, walker)), so shards that ran different
@@ -44,6 +44,9 @@ struct EnsembleDraws {
   std::uint64_t init_failed = 0;   // start candidates whose evaluation failed or had zero density, redrawn
   std::vector<double> state_theta;        // walkers × dimension: where the walkers are now
   std::vector<double> state_log_density;  // walkers
+  // The kernels of the sampling phase's KDE move (SamplerDef::warmup_kernels): states of the
+  // warm-up's second half, kernels × dimension; empty when the move uses the other half throughout.
+  std::vector<double> kernels;
   bool operator==(const EnsembleDraws&) const = default;
 };
 
@@ -76,6 +79,8 @@ struct PosteriorPart {
   double stretch_a = 0.0;
   double mode_jump_fraction = 0.0;  // SamplerDef::mode_jump_fraction
   double kde_fraction = 0.0;        // SamplerDef::kde_fraction
+  double kde_bandwidth = 0.0;       // SamplerDef::kde_bandwidth
+  std::uint64_t warmup_kernels = 0; // SamplerDef::warmup_kernels (0 without KDE moves)
   InitKind init = InitKind::Prior;
   std::vector<double> init_centre;  // Ball
   std::vector<double> init_radius;  // Ball
@@ -116,14 +121,15 @@ Probability posterior_probability(const PosteriorPart& p, const std::function<bo
 
 // Combines parts (shards) of one study into the part of a single run of all K ensembles. Throws
 // InputError naming the part (its name in part_names, or "part N") when the parts differ in
-// identity (version, scenario hash, seed, parameters, box, walkers, K, warm-up, thinning, a, start)
-// or in their stored steps, or when the ensembles are not each present exactly once.
+// identity (version, scenario hash, seed, parameters, box, walkers, K, warm-up, thinning, a, the
+// shares of moves, the KDE bandwidth and warm-up kernels, start) or in their stored steps, or when
+// the ensembles are not each present exactly once.
 PosteriorPart merge_parts(const std::vector<PosteriorPart>& parts, const std::vector<std::string>& part_names);
 
 // Equal results: everything but threads, wall time and merged_parts, compared bit for bit.
 bool same_result(const PosteriorPart& a, const PosteriorPart& b);
 
-// The part as JSON text (format 2; doubles in the shortest form that reads back to the same bits;
+// The part as JSON text (format 3; doubles in the shortest form that reads back to the same bits;
 // an infinite bound as null) and back. The reader throws InputError naming `file` and the key
 // when the text is not a partial posterior result of this format or is inconsistent.
 std::string part_to_json(const PosteriorPart& p);
