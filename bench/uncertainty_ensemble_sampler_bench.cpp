@@ -85,6 +85,26 @@ void BM_Step(benchmark::State& state) {
 }
 BENCHMARK(BM_Step)->Arg(1)->Arg(2)->ArgNames({"threads"});
 
+// The median over 7 repetitions of the time of one density of q (n kernels at x), each repetition
+// 20000 densities at points 1e-6 apart: the baselines of the KDE benchmarks.
+double median_density_ns(const KdeProposal& q, const double* x, std::size_t n, std::size_t d) {
+  std::vector<double> u(d), v(d), y(d, 0.5);
+  std::vector<double> times;
+  for (int rep = 0; rep < 7; ++rep) {
+    const int evals = 20000;
+    double sink = 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int e = 0; e < evals; ++e) {
+      y[1] = 1e-6 * e;
+      sink += kde_log_density(q, y.data(), x, n, d, u.data(), v.data());
+    }
+    benchmark::DoNotOptimize(sink);
+    times.push_back(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / evals);
+  }
+  std::sort(times.begin(), times.end());
+  return times[3];
+}
+
 // The KDE move's fit (uncertainty/kde_proposal.h) for one half of the event's default ensemble on
 // the IPTM posterior: 50 walkers in 5-D, two groups as the two modes are. Every half-step of every
 // ensemble fits once, on the calling thread, so a step of 4 ensembles fits 8 times. The baseline,
@@ -99,22 +119,8 @@ void BM_FitKde(benchmark::State& state) {
   }
   KdeProposal q;
   resize(q, n, d);
-  std::vector<double> u(d), v(d), y(d, 0.5);
-  std::vector<double> times;
-  for (int rep = 0; rep < 7; ++rep) {
-    const int evals = 20000;
-    double sink = 0.0;
-    fit_kde(q, x.data(), n, d, 1.0);
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int e = 0; e < evals; ++e) {
-      y[1] = 1e-6 * e;
-      sink += kde_log_density(q, y.data(), x.data(), n, d, u.data(), v.data());
-    }
-    benchmark::DoNotOptimize(sink);
-    times.push_back(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / evals);
-  }
-  std::sort(times.begin(), times.end());
-  const double density_ns = times[3];
+  fit_kde(q, x.data(), n, d, 1.0);
+  const double density_ns = median_density_ns(q, x.data(), n, d);
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
     fit_kde(q, x.data(), n, d, 1.0);
@@ -147,21 +153,8 @@ void BM_WarmupKdeDensity(benchmark::State& state) {
   fit_kde(q, x.data(), n, d, 1.5);
   const double fit_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - f0).count();
   fit_kde(h, x.data(), half, d, 1.5);
+  const double half_ns = median_density_ns(h, x.data(), half, d);
   std::vector<double> u(d), v(d), y(d, 0.5);
-  std::vector<double> times;
-  for (int rep = 0; rep < 7; ++rep) {
-    const int evals = 20000;
-    double sink = 0.0;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int e = 0; e < evals; ++e) {
-      y[1] = 1e-6 * e;
-      sink += kde_log_density(h, y.data(), x.data(), half, d, u.data(), v.data());
-    }
-    benchmark::DoNotOptimize(sink);
-    times.push_back(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / evals);
-  }
-  std::sort(times.begin(), times.end());
-  const double half_ns = times[3];
   const auto t0 = std::chrono::steady_clock::now();
   double sink = 0.0;
   for (auto _ : state) {

@@ -631,6 +631,25 @@ Target two_shapes() {
   return t;
 }
 
+// The moments of two_shapes' modes in the draws: the right mode's (x > 0) mean and sd of x and
+// correlation, and the left mode's mean of y.
+struct ModeMoments {
+  double right_mean_x, right_sd_x, right_rho, left_mean_y;
+};
+ModeMoments mode_moments(const PosteriorPart& p) {
+  const std::vector<double> x = parameter_draws(p, 0), y = parameter_draws(p, 1);
+  double n = 0, sx = 0, sxx = 0, sy = 0, syy = 0, sxy = 0, nl = 0, syl = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (x[i] > 0.0) {
+      ++n, sx += x[i], sxx += x[i] * x[i], sy += y[i], syy += y[i] * y[i], sxy += x[i] * y[i];
+    } else {
+      ++nl, syl += y[i];
+    }
+  }
+  const double mx = sx / n, my = sy / n, vx = sxx / n - mx * mx, vy = syy / n - my * my;
+  return {mx, std::sqrt(vx), (sxy / n - mx * my) / std::sqrt(vx * vy), syl / nl};
+}
+
 // The KDE move's two clusters of kernels, each of its own covariance, carry walkers between modes
 // of different shapes, and give them their weights and their own moments.
 TEST(EnsembleSampler, KdeMovesGiveModesOfDifferentShapesTheirWeights) {
@@ -644,20 +663,11 @@ TEST(EnsembleSampler, KdeMovesGiveModesOfDifferentShapesTheirWeights) {
   const PosteriorPart p = run_sampler(t, cfg);
   const double share = share_right(p, &mcse);
   EXPECT_NEAR(share, 0.7, 4.0 * mcse) << "mcse " << mcse;  // measured 0.6992, mcse 0.0035
-  const std::vector<double> x = parameter_draws(p, 0), y = parameter_draws(p, 1);
-  double n = 0, sx = 0, sxx = 0, sy = 0, syy = 0, sxy = 0, nl = 0, syl = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (x[i] > 0.0) {
-      ++n, sx += x[i], sxx += x[i] * x[i], sy += y[i], syy += y[i] * y[i], sxy += x[i] * y[i];
-    } else {
-      ++nl, syl += y[i];
-    }
-  }
-  const double mx = sx / n, my = sy / n, vx = sxx / n - mx * mx, vy = syy / n - my * my;
-  EXPECT_NEAR(mx, 4.0, 0.03);                                         // measured 4.0002
-  EXPECT_NEAR(std::sqrt(vx), 0.8, 0.03);                              // measured 0.7992
-  EXPECT_NEAR((sxy / n - mx * my) / std::sqrt(vx * vy), 0.8, 0.02);  // measured 0.7984
-  EXPECT_NEAR(syl / nl, 1.0, 0.03);                                   // measured 1.0070
+  const ModeMoments m = mode_moments(p);
+  EXPECT_NEAR(m.right_mean_x, 4.0, 0.03);   // measured 4.0002
+  EXPECT_NEAR(m.right_sd_x, 0.8, 0.03);     // measured 0.7992
+  EXPECT_NEAR(m.right_rho, 0.8, 0.02);      // measured 0.7984
+  EXPECT_NEAR(m.left_mean_y, 1.0, 0.03);    // measured 1.0070
   // The mode jumps of DE-MCMC, whose X_a − X_b does not match modes of different shapes, give
   // the share a larger MCSE over the same run.
   cfg.def.kde_fraction = 0.0;
@@ -757,15 +767,11 @@ TEST(EnsembleSampler, FixedKernelsKeepThePosterior) {
   const PosteriorPart q = run_sampler(t, cfg);
   const double share = share_right(q, &mcse);
   EXPECT_NEAR(share, 0.7, 4.0 * mcse) << "mcse " << mcse;  // measured 0.7000, mcse 0.0012
-  const std::vector<double> x = parameter_draws(q, 0), y = parameter_draws(q, 1);
-  double n = 0, sx = 0, sxx = 0, sy = 0, syy = 0, sxy = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (x[i] > 0.0) ++n, sx += x[i], sxx += x[i] * x[i], sy += y[i], syy += y[i] * y[i], sxy += x[i] * y[i];
-  }
-  const double mx = sx / n, my = sy / n, vx = sxx / n - mx * mx, vy = syy / n - my * my;
-  EXPECT_NEAR(mx, 4.0, 0.03);                                         // measured 4.0005
-  EXPECT_NEAR(std::sqrt(vx), 0.8, 0.03);                              // measured 0.7972
-  EXPECT_NEAR((sxy / n - mx * my) / std::sqrt(vx * vy), 0.8, 0.02);  // measured 0.7981
+  const ModeMoments m = mode_moments(q);
+  EXPECT_NEAR(m.right_mean_x, 4.0, 0.03);   // measured 4.0005
+  EXPECT_NEAR(m.right_sd_x, 0.8, 0.03);     // measured 0.7972
+  EXPECT_NEAR(m.right_rho, 0.8, 0.02);      // measured 0.7981
+  EXPECT_NEAR(m.left_mean_y, 1.0, 0.03);    // measured 0.9979
   cfg.def.warmup_kernels = 0;
   double mcse_other = 0.0;
   share_right(run_sampler(t, cfg), &mcse_other);
