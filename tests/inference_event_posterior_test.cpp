@@ -75,7 +75,7 @@ void expect_conjugate(const EventPosterior& r, double mean, double sd) {
   EXPECT_NEAR(s.mean, mean, 4.0 * s.mcse_mean) << "mcse " << s.mcse_mean;
   EXPECT_NEAR(s.quantiles[0], mean - 1.959964 * sd, 4.0 * s.mcse_quantiles[0]);
   EXPECT_NEAR(s.quantiles[4], mean + 1.959964 * sd, 4.0 * s.mcse_quantiles[4]);
-  EXPECT_NEAR(s.sd / sd, 1.0, 0.15);  // measured 0.974 (tolerance) and 1.019 (sigma) at 3200 draws
+  EXPECT_NEAR(s.sd / sd, 1.0, 0.15);  // measured 0.976 (tolerance) and 0.984 (sigma) at 3200 draws
 }
 
 scenario::FitParameterSpec normal_prior_speed() {
@@ -219,7 +219,7 @@ TEST(EventPosterior, AnEstimatedYawInertiaHasTheMeasuredSpreadAsItsPrior) {
   const EventPosterior r = run(p, 3200, 100, 2);
   const uncertainty::Summary& q = r.parameters[1].summary;
   EXPECT_NEAR(q.mean, est, 4.0 * q.mcse_mean);
-  EXPECT_NEAR(q.sd / (0.0786 * est), 1.0, 0.15);  // measured 1.039
+  EXPECT_NEAR(q.sd / (0.0786 * est), 1.0, 0.15);  // measured 0.981
   EXPECT_EQ(r.parameters[1].prior, "normal");
 }
 
