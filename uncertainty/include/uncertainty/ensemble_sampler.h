@@ -121,9 +121,10 @@ struct SamplerDef {
 // freezing it for the draws is what Stan does with its step size and metric (Stan Reference
 // Manual, "HMC algorithm parameters", "Automatic parameter tuning"). On the IPTM posterior (a)
 // the fixed kernels gave a smallest bulk ESS of 8410-12182 against 1250-5439 with the other half
-// (4 seeds, KDE moves only, bandwidth 1.5), and R̂ 1.04-1.06 against 1.09-1.17, in 19 s against
-// 13.6 s; at 256 kernels the acceptance fell to 0.38 and the bulk ESS to 1747 (one seed), at 4000
-// it stayed (0.43, 5282) and the run took 50 % longer. The kernels are kept with the part
+// (4 seeds, KDE moves only, bandwidth 1.5), and R̂ 1.04-1.06 against 1.09-1.17, in 16 s against
+// 13.6 s (19 s before q(X_k) was kept per walker); at bandwidth 1 (one seed), 256 kernels gave an
+// acceptance of 0.38 and a bulk ESS of 1747 against 1024's 0.44 and 8880, and 4000 gave 0.43 and
+// 5282 in 50 % more time. The kernels are kept with the part
 // (PosteriorPart's runs[].kernels), so a continued or merged run has the very q of the single run;
 // init_attempts = 1000 candidate starts per walker before the run reports InitFailed;
 // ball_truncation_sd = 3 (a ball start's normal is cut at ±3 sd, so a start stays near the point);
