@@ -249,6 +249,7 @@ TEST(EventPosterior, DefaultsAreTheInClassValues) {
   expect_default(in_class.mode_jump_fraction, fn.mode_jump_fraction, 0.0, "mode_jump_fraction");
   expect_default(in_class.kde_fraction, fn.kde_fraction, 1.0, "kde_fraction");
   expect_default<std::uint64_t>(in_class.warmup_kernels, fn.warmup_kernels, 1024, "warmup_kernels");
+  expect_default<std::size_t>(in_class.sampling_walkers, fn.sampling_walkers, 8, "sampling_walkers");
 }
 
 }  // namespace inference_event_posterior_test

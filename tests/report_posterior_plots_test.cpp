@@ -149,6 +149,7 @@ uncertainty::PosteriorPart part_of(std::size_t K, std::size_t S, std::size_t W, 
   uncertainty::PosteriorPart p;
   for (std::size_t i = 0; i < d; ++i) p.names.push_back("theta[" + std::to_string(i) + "]");
   p.walkers = W;
+  p.sampling_walkers = W;
   p.ensembles = K;
   for (std::size_t k = 0; k < K; ++k) {
     uncertainty::EnsembleDraws e;

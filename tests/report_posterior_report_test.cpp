@@ -14,6 +14,7 @@ inference::EventPosterior run_with(double kde, double jumps, std::size_t kernels
   inference::EventPosterior r;
   r.part.names = {"a", "b"};
   r.part.walkers = 8;
+  r.part.sampling_walkers = 8;
   r.part.ensembles = 4;
   r.part.warmup_steps = 20;
   r.part.kde_fraction = kde;

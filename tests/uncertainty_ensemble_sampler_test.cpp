@@ -11,7 +11,8 @@
 //   - the mode jump and the KDE move give two modes their weights (the KDE move also two modes of
 //     different shapes, with each mode's moments); the KDE move keeps the slide's quadrature (also
 //     with too few walkers for its kernels) and a correlated normal, bit-identical for any thread
-//     count and without allocating.
+//     count and without allocating; a sampling phase of fewer walkers stores exactly the first
+//     walkers of the run of all of them, and keeps the slide's quadrature.
 #include "uncertainty/ensemble_sampler.h"
 
 #include <gtest/gtest.h>
@@ -19,6 +20,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <mutex>
 #include <numbers>
@@ -759,6 +761,16 @@ TEST(EnsembleSampler, FixedKernelsKeepThePosterior) {
   EXPECT_NEAR(s.mean, 17.13609, 4.0 * s.mcse_mean);
   for (std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(s.quantiles[k], table[k], 4.0 * s.mcse_quantiles[k]) << k;
   EXPECT_NEAR(s.sd, 0.42982, 4.0 * s.sd / std::sqrt(2.0 * s.ess_mean));
+  // The same draws from 4 of the 32 walkers for 8 times the steps: the same posterior, and with
+  // chains 8 times as long an R̂ nearer 1.
+  c.def.sampling_walkers = 4;
+  c.steps = 16000;
+  const Summary g = summarise_parameter(run_sampler(slide.target, c), 0);
+  // Measured: mean 17.13590 (MCSE 0.00102, 0.2 MCSE off; bulk ESS 181022), R̂ 1.00007 against
+  // 1.00156 with all 32.
+  EXPECT_NEAR(g.mean, 17.13609, 4.0 * g.mcse_mean);
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(g.quantiles[k], table[k], 4.0 * g.mcse_quantiles[k]) << k;
+  EXPECT_LT(std::fabs(g.rhat - 1.0), std::fabs(s.rhat - 1.0));
 
   const Target t = two_shapes();
   SamplerConfig cfg = config(7, 32, 4, 500, 1500, 2);
@@ -815,6 +827,95 @@ TEST(EnsembleSampler, FixedKernelsContinueAndMergeBitForBit) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("runs[0].kernels"), std::string::npos) << e.what();
   }
+}
+
+// Under the warm-up's kernels each walker is its own chain, so a sampling phase of G < W walkers
+// stores, bit for bit, walkers 0 .. G − 1 of the run of all W: G = 4 (in the first half only) and
+// G = 10 (both halves). The part keeps G through its JSON, a continuation and a merge; G is part of
+// the identity; G > W, G < W with other moves, and a part whose G is not in 1 .. W are refused;
+// and a step of G walkers allocates nothing.
+TEST(EnsembleSampler, FewerSamplingWalkersAreTheFullRunsFirstWalkers) {
+  const Target t = two_shapes();
+  SamplerConfig cfg = config(13, 16, 4, 60, 80, 2);
+  cfg.def.kde_fraction = 1.0;
+  cfg.def.warmup_kernels = 200;
+  const PosteriorPart all = run_sampler(t, cfg);
+  const std::size_t d = 2, W = 16;
+  EXPECT_EQ(all.sampling_walkers, W);
+  for (std::size_t G : {std::size_t{4}, std::size_t{10}}) {
+    cfg.def.sampling_walkers = G;
+    const PosteriorPart some = run_sampler(t, cfg);
+    ASSERT_EQ(some.sampling_walkers, G);
+    EXPECT_EQ(chain_layout(some).walkers, G);
+    for (std::size_t e = 0; e < 4; ++e) {
+      const EnsembleDraws &a = all.runs[e], &b = some.runs[e];
+      ASSERT_EQ(b.stored_steps, 80u);
+      ASSERT_EQ(b.theta.size(), 80u * G * d);
+      EXPECT_TRUE(b.kernels == a.kernels) << e;
+      bool same = true;
+      for (std::size_t s = 0; s < 80; ++s) {
+        for (std::size_t w = 0; w < G; ++w) {
+          same = same && std::memcmp(&b.theta[(s * G + w) * d], &a.theta[(s * W + w) * d], d * sizeof(double)) == 0 &&
+                 std::memcmp(&b.log_density[s * G + w], &a.log_density[s * W + w], sizeof(double)) == 0;
+        }
+      }
+      EXPECT_TRUE(same) << "G " << G << ", ensemble " << e;
+      EXPECT_EQ(b.sampling.proposals, 80u * G);
+      // The walkers that do not draw stay where the warm-up left them.
+      EXPECT_TRUE(std::equal(b.state_theta.begin() + G * d, b.state_theta.end(), b.kernels.end() - (W - G) * d));
+    }
+    EXPECT_TRUE(same_result(part_from_json(part_to_json(some), "g.json"), some));
+    cfg.steps = 30;
+    const PosteriorPart shorter = run_sampler(t, cfg);
+    EXPECT_TRUE(same_result(continue_sampler(t, part_from_json(part_to_json(shorter), "s.json"), 50, 1), some));
+    cfg.steps = 80;
+    cfg.ensemble_count = 2;
+    const PosteriorPart a = run_sampler(t, cfg);
+    cfg.first_ensemble = 2;
+    EXPECT_TRUE(same_result(merge_parts({a, run_sampler(t, cfg)}, {"a", "b"}), some));
+    cfg.def.sampling_walkers = 6;
+    EXPECT_THROW(merge_parts({a, run_sampler(t, cfg)}, {"a", "b"}), InputError);
+    cfg.first_ensemble = 0;
+    cfg.ensemble_count = 0;
+  }
+  const auto rejects = [&](SamplerConfig c, const char* key) {
+    try {
+      run_sampler(t, c);
+      ADD_FAILURE() << "accepted " << key;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  SamplerConfig bad = cfg;
+  bad.def.sampling_walkers = 17;
+  rejects(bad, "posterior.sampling_walkers");
+  bad.def.sampling_walkers = 8;
+  bad.def.kde_fraction = 0.9;
+  rejects(bad, "posterior.sampling_walkers");
+  bad.def.kde_fraction = 1.0;
+  bad.def.warmup_kernels = 0;
+  rejects(bad, "posterior.sampling_walkers");
+  cfg.def.sampling_walkers = 4;
+  const std::string text = part_to_json(run_sampler(t, cfg));
+  for (const char* g : {"0", "18"}) {
+    std::string edited = text;
+    const std::size_t at = edited.find("\"sampling_walkers\":4");
+    ASSERT_NE(at, std::string::npos);
+    edited.replace(at, 20, std::string("\"sampling_walkers\":") + g);
+    try {
+      part_from_json(edited, "g.json");
+      ADD_FAILURE() << "read sampling_walkers " << g;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("sampling_walkers"), std::string::npos) << e.what();
+    }
+  }
+  EnsembleSampler s(t, cfg);
+  ASSERT_TRUE(s.ready());
+  s.reserve(100);
+  for (int i = 0; i < 62; ++i) s.step();  // the warm-up, its kernels' fit, the first sampling steps
+  const long before = crashfit::test::allocations();
+  for (int i = 0; i < 50; ++i) s.step();
+  EXPECT_EQ(crashfit::test::allocations() - before, 0);
 }
 
 TEST(EnsembleSampler, KdeMovesAreBitIdenticalForAnyThreadCountAndAllocateNothing) {
@@ -897,6 +998,7 @@ TEST(EnsembleSampler, DefaultsAreTheInClassValues) {
   expect_default(in_class.kde_fraction, fn.kde_fraction, 0.0, "kde_fraction");
   expect_default(in_class.kde_bandwidth, fn.kde_bandwidth, 1.5, "kde_bandwidth");
   expect_default<std::uint64_t>(in_class.warmup_kernels, fn.warmup_kernels, 1024, "warmup_kernels");
+  expect_default<std::size_t>(in_class.sampling_walkers, fn.sampling_walkers, 0, "sampling_walkers");
   expect_default(in_class.init_attempts, fn.init_attempts, 1000, "init_attempts");
   expect_default(in_class.ball_truncation_sd, fn.ball_truncation_sd, 3.0, "ball_truncation_sd");
   expect_default<std::uint64_t>(in_class.ess_check_every, fn.ess_check_every, 100, "ess_check_every");

@@ -1,5 +1,5 @@
 // crashfit posterior SCENARIO [--variant NAME] [--draws N] [--walkers W] [--ensembles K] [--threads T]
-//                             [--warmup STEPS] [--mode-jumps SHARE] [--target-ess E] [--probability "buick.speed > 30 mph"]... [--json] [--out DIR]
+//                             [--warmup STEPS] [--sampling-walkers G] [--mode-jumps SHARE] [--target-ess E] [--probability "buick.speed > 30 mph"]... [--json] [--out DIR]
 //                             [--shard K/N] [--merge PART...]
 #include <fstream>
 #include <memory>
@@ -28,6 +28,7 @@ struct PosteriorOptions : ScenarioOptions {
   double mode_jumps = -1.0;  // -1: inference::posterior_defaults()
   double kde_moves = -1.0;   // -1: inference::posterior_defaults()
   std::int64_t warmup_kernels = -1;  // -1: inference::posterior_defaults()
+  std::int64_t sampling_walkers = -1;  // -1: inference::posterior_defaults()
   std::vector<std::string> probabilities;
   std::string shard;
   std::vector<std::string> merge;
@@ -66,11 +67,19 @@ int run_posterior(const PosteriorOptions& o, std::ostream& out, std::ostream& er
   if (o.mode_jumps >= 0.0) pd.mode_jump_fraction = o.mode_jumps;
   if (o.kde_moves >= 0.0) pd.kde_fraction = o.kde_moves;
   if (o.warmup_kernels >= 0) pd.warmup_kernels = static_cast<std::uint64_t>(o.warmup_kernels);
+  if (o.sampling_walkers >= 0) pd.sampling_walkers = static_cast<std::size_t>(o.sampling_walkers);
   pd.threads = o.threads;
   std::vector<inference::Statement> statements;
   for (const std::string& text : o.probabilities) statements.push_back(inference::parse_statement(text, problem));
 
   uncertainty::SamplerConfig cfg = inference::sampler_config(problem, pd);
+  if (o.sampling_walkers > 0 && cfg.def.sampling_walkers != static_cast<std::size_t>(o.sampling_walkers)) {
+    std::ostringstream m;
+    m << "expected at most the " << cfg.walkers << " walkers per ensemble, with KDE moves only on the warm-up's kernels "
+      << "(--kde-moves 1, --warmup-kernels > 0), got " << o.sampling_walkers << " with --kde-moves " << pd.kde_fraction
+      << " and --warmup-kernels " << pd.warmup_kernels;
+    throw InputError({"", 0, "--sampling-walkers"}, m.str());
+  }
   cfg.seed = s.seed;
   cfg.crashfit_version = kVersion;
   cfg.scenario_sha256 = geom::sha256_hex(s.text);
@@ -147,7 +156,8 @@ Command add_posterior_command(CLI::App& parent) {
   cmd->add_option("scenario", o->scenario, "Scenario file (TOML) with a [fit] section")->required();
   cmd->add_option("--variant", o->variant, "Use the [fit.variants.NAME] configuration");
   cmd->add_option("--draws", o->draws, "Stored draws in all (default 64000)")->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000000}));
-  cmd->add_option("--warmup", o->warmup, "Discarded steps per ensemble before the stored ones (default: half the stored steps)")
+  cmd->add_option("--warmup", o->warmup,
+                  "Discarded steps per ensemble before the stored ones (default: half of draws / (ensembles x walkers))")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000000}));
   cmd->add_option("--walkers", o->walkers, "Walkers per ensemble (even, >= 2 x parameters; default 20 x parameters, at least 16)")
       ->check(CLI::Range(std::size_t{2}, std::size_t{10000}));
@@ -167,6 +177,10 @@ Command add_posterior_command(CLI::App& parent) {
                   "Kernels of the sampling phase's KDE moves, from the warm-up's second half (default 1024; 0: the "
                   "other half's walkers, as emcee 3)")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000}));
+  cmd->add_option("--sampling-walkers", o->sampling_walkers,
+                  "Walkers per ensemble that draw in the sampling phase, for draws / (ensembles x this) steps (default 8, "
+                  "at most --walkers; 0: all; with KDE moves only on the warm-up's kernels, else all)")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{10000}));
   cmd->add_option("--probability", o->probabilities,
                   "The posterior probability of a statement about a parameter or derived quantity, e.g. \"buick.speed > 30 "
                   "mph\" (repeatable)");

@@ -106,7 +106,7 @@ std::vector<const double*> draw_pointers(const uncertainty::PosteriorPart& part)
   const std::size_t d = uncertainty::dimension(part);
   std::vector<const double*> out;
   for (const auto& run : part.runs) {
-    for (std::size_t k = 0; k < run.stored_steps * part.walkers; ++k) out.push_back(run.theta.data() + k * d);
+    for (std::size_t k = 0; k < run.stored_steps * part.sampling_walkers; ++k) out.push_back(run.theta.data() + k * d);
   }
   return out;
 }
@@ -256,21 +256,26 @@ uncertainty::SamplerConfig sampler_config(const optimizer::FitProblem& p, const 
   uncertainty::SamplerConfig cfg;
   cfg.walkers = def.walkers > 0 ? def.walkers : std::max<std::size_t>(20 * d, 16);
   cfg.ensembles = def.ensembles;
-  const std::uint64_t per_step = cfg.ensembles * cfg.walkers;
+  cfg.def.mode_jump_fraction = def.mode_jump_fraction;
+  cfg.def.kde_fraction = def.kde_fraction;
+  cfg.def.warmup_kernels = def.warmup_kernels;
+  const bool independence = def.kde_fraction == 1.0 && def.warmup_kernels > 0;
+  const std::size_t G = independence && def.sampling_walkers > 0 ? std::min(def.sampling_walkers, cfg.walkers) : cfg.walkers;
+  cfg.def.sampling_walkers = G;
+  const std::uint64_t per_step = cfg.ensembles * G;
   cfg.steps = per_step > 0 ? def.draws / per_step : 0;
   if (cfg.steps < 4) {
     throw InputError({"", 0, "--draws"}, "at least 4 stored steps of every walker are needed: --draws " + std::to_string(def.draws) +
                                              " gives " + std::to_string(cfg.steps) + " with " + std::to_string(cfg.ensembles) +
-                                             " ensembles of " + std::to_string(cfg.walkers) + " walkers (at least " +
+                                             " ensembles of " + std::to_string(G) + " sampling walkers (at least " +
                                              std::to_string(4 * per_step) + ")");
   }
-  cfg.warmup_steps = def.warmup_steps > 0 ? def.warmup_steps : std::max<std::uint64_t>(cfg.steps / 2, 1);
+  // Half the stored steps that the draws would take with all W walkers moving.
+  const std::uint64_t all_walkers_steps = def.draws / (cfg.ensembles * cfg.walkers);
+  cfg.warmup_steps = def.warmup_steps > 0 ? def.warmup_steps : std::max<std::uint64_t>(all_walkers_steps / 2, 1);
   cfg.target_ess = def.target_ess;
   cfg.threads = def.threads;
   cfg.init.kind = uncertainty::InitKind::Prior;
-  cfg.def.mode_jump_fraction = def.mode_jump_fraction;
-  cfg.def.kde_fraction = def.kde_fraction;
-  cfg.def.warmup_kernels = def.warmup_kernels;
   for (const auto& q : p.parameters) cfg.names.push_back(q.name);
   return cfg;
 }
@@ -359,7 +364,7 @@ EventPosterior summarise_event_posterior(const optimizer::FitProblem& p, const P
   // The posterior predictive: nearly independent draws (walkers at steps spaced by τ) to rest.
   const auto stride = static_cast<std::size_t>(std::ceil(tau_max));
   const std::uint64_t stored = part.runs.front().stored_steps;
-  const std::size_t available = part.runs.size() * part.walkers * static_cast<std::size_t>(1 + (stored - 1) / stride);
+  const std::size_t available = part.runs.size() * part.sampling_walkers * static_cast<std::size_t>(1 + (stored - 1) / stride);
   const std::size_t count = std::min(def.predictive_draws, available);
   std::vector<double> pred_theta(count * d);
   if (count > 0 && uncertainty::independent_draws(part, count, stride, pred_theta.data())) {

@@ -326,7 +326,7 @@ TracePlotDef trace_plot_defaults() { return TracePlotDef{}; }
 
 std::string trace_plot_svg(const uncertainty::PosteriorPart& part, const std::vector<std::string>& labels,
                            const std::vector<double>& scale, const std::vector<double>& offset, const TracePlotDef& def) {
-  const std::size_t d = uncertainty::dimension(part), W = part.walkers, K = part.runs.size();
+  const std::size_t d = uncertainty::dimension(part), W = part.sampling_walkers, K = part.runs.size();
   assert(labels.size() == d && scale.size() == d && offset.size() == d);
   // The steps an ensemble holds (its stored steps, or fewer if its draws are short).
   auto steps_of = [&](const uncertainty::EnsembleDraws& e) {
@@ -347,7 +347,8 @@ std::string trace_plot_svg(const uncertainty::PosteriorPart& part, const std::ve
 
   std::string text = "Each line: one ensemble's walker average at each stored step (the chains that R̂ compares)";
   text += faint.empty() ? "." : "; faint: " + std::to_string(faint.size()) + " single walker" + (faint.size() == 1 ? "" : "s") + ".";
-  text += " " + std::to_string(K) + " ensemble" + (K == 1 ? "" : "s") + " of " + std::to_string(W) + " walkers, " +
+  text += " " + std::to_string(K) + " ensemble" + (K == 1 ? "" : "s") + " of " + std::to_string(W) + " walkers" +
+          (W < part.walkers ? " (of " + std::to_string(part.walkers) + " in the warm-up)" : std::string()) + ", " +
           std::to_string(S) + " stored steps after " + std::to_string(part.warmup_steps) + " warm-up steps, " +
           (part.thin > 1 ? "one step in " + std::to_string(part.thin) + " stored." : "every step stored.");
   if (stride > 1) text += " One stored step in " + std::to_string(stride) + " drawn.";

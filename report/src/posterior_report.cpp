@@ -141,9 +141,10 @@ std::string sampler_line(const inference::EventPosterior& r) {
   add(part.mode_jump_fraction, "DE-MCMC mode jumps (ter Braak 2006)");
   add(stretch, "stretch moves (Goodman & Weare 2010)");
   return "Ensemble sampler (" + moves +
-         "): " + std::to_string(part.ensembles) + " ensembles of " +
-         std::to_string(part.walkers) + " walkers, " + std::to_string(part.warmup_steps) + " warm-up and " +
-         std::to_string(stored) + " stored steps, seed " + std::to_string(part.seed) + "; " + std::to_string(r.evaluations) +
+         "): " + std::to_string(part.ensembles) + " ensembles of " + std::to_string(part.walkers) + " walkers, " +
+         std::to_string(part.warmup_steps) + " warm-up and " + std::to_string(stored) + " stored steps" +
+         (part.sampling_walkers < part.walkers ? " of " + std::to_string(part.sampling_walkers) + " walkers each" : std::string()) +
+         ", seed " + std::to_string(part.seed) + "; " + std::to_string(r.evaluations) +
          " events simulated, " + std::to_string(r.failed) + " failed (rejected and counted); acceptance " +
          fixed(r.acceptance, 3) + "; " + fixed(r.wall_s, 1) + " s.";
 }
@@ -201,7 +202,7 @@ std::string posterior_table(const optimizer::FitProblem& p, const inference::Eve
 nlohmann::json posterior_json(const optimizer::FitProblem& p, const inference::EventPosterior& r, const std::string& version) {
   const uncertainty::PosteriorPart& part = r.part;
   std::uint64_t draws = 0;
-  for (const auto& run : part.runs) draws += run.stored_steps * part.walkers;
+  for (const auto& run : part.runs) draws += run.stored_steps * part.sampling_walkers;
   nlohmann::json j{{"crashfit_version", version},
                    {"scenario", p.base.name},
                    {"scenario_file", p.base.file},
@@ -211,6 +212,7 @@ nlohmann::json posterior_json(const optimizer::FitProblem& p, const inference::E
                    {"status", uncertainty::status_name(part.status)},
                    {"draws", draws},
                    {"walkers", part.walkers},
+                   {"sampling_walkers", part.sampling_walkers},
                    {"ensembles", part.ensembles},
                    {"warmup_steps", part.warmup_steps},
                    {"mode_jump_fraction", part.mode_jump_fraction},

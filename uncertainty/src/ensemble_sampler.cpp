@@ -165,6 +165,17 @@ void validate(const Target& t, const SamplerConfig& c, std::size_t dim, std::uin
   if (!(c.def.kde_bandwidth > 0.0) || !std::isfinite(c.def.kde_bandwidth)) {
     fail("posterior.kde_bandwidth", "the KDE's bandwidth scale must be positive and finite, got " + num(c.def.kde_bandwidth));
   }
+  if (c.def.sampling_walkers > c.walkers) {
+    fail("posterior.sampling_walkers", "expected at most the " + std::to_string(c.walkers) + " walkers per ensemble, got " +
+                                           std::to_string(c.def.sampling_walkers));
+  }
+  if (c.def.sampling_walkers > 0 && c.def.sampling_walkers < c.walkers &&
+      !(c.def.kde_fraction == 1.0 && c.def.warmup_kernels > 0)) {
+    fail("posterior.sampling_walkers", "fewer sampling walkers (" + std::to_string(c.def.sampling_walkers) + ") than walkers (" +
+                                           std::to_string(c.walkers) + ") need every move to be a KDE move on the warm-up's "
+                                           "kernels (kde_fraction 1, warmup_kernels > 0), got kde_fraction " +
+                                           num(c.def.kde_fraction) + " and warmup_kernels " + std::to_string(c.def.warmup_kernels));
+  }
   if (c.def.init_attempts < 1) fail("posterior.init_attempts", "expected at least 1 attempt");
   if (c.target_ess && c.def.ess_check_every < 1) fail("posterior.ess_check_every", "expected at least 1 step");
   const Init& in = c.init;
@@ -222,6 +233,7 @@ EnsembleSampler::EnsembleSampler(const Target& target, const SamplerConfig& cfg)
   meta_.lo = target.lo;
   meta_.hi = target.hi;
   meta_.walkers = cfg.walkers;
+  meta_.sampling_walkers = cfg.def.sampling_walkers > 0 ? cfg.def.sampling_walkers : cfg.walkers;
   meta_.ensembles = cfg.ensembles;
   meta_.warmup_steps = cfg.warmup_steps;
   meta_.thin = cfg.thin;
@@ -433,7 +445,7 @@ void EnsembleSampler::move_half(Ensemble& E, std::size_t k, std::size_t h, bool 
 }
 
 void EnsembleSampler::reserve(std::uint64_t stored_steps) {
-  const std::size_t W = meta_.walkers;
+  const std::size_t W = meta_.sampling_walkers;
   for (Ensemble& E : ensembles_) {
     E.d.theta.reserve(stored_steps * W * dim_);
     E.d.log_density.reserve(stored_steps * W);
@@ -452,7 +464,11 @@ void EnsembleSampler::step() {
       arena_->arena.execute([&] { tbb::parallel_for(std::size_t{0}, ensembles_.size(), f); });
     }
   };
+  // The walkers of half h that move: all of them in the warm-up, walkers 0 .. G − 1 in the sampling phase.
+  const std::size_t G = sampling ? meta_.sampling_walkers : meta_.walkers;
   for (std::size_t h = 0; h < 2; ++h) {
+    const std::size_t moving = h == 0 ? std::min(G, half) : G - std::min(G, half);
+    if (moving == 0) continue;
     if (meta_.kde_fraction > 0.0) {
       // Each ensemble's q from its other half, unless the sampling phase has the warm-up's.
       const std::size_t other = h == 0 ? half : 0;
@@ -461,7 +477,7 @@ void EnsembleSampler::step() {
         if (!(sampling && E.fixed.clusters > 0)) fit_kde(E.kde, E.d.state_theta.data() + other * dim_, half, dim_, meta_.kde_bandwidth);
       });
     }
-    for_each_walker(half, [&](Ensemble& E, std::size_t i, void* ws) { move_half(E, h * half + i, h, sampling, ws); });
+    for_each_walker(moving, [&](Ensemble& E, std::size_t i, void* ws) { move_half(E, h * half + i, h, sampling, ws); });
   }
   bool fit_fixed = false;
   for (Ensemble& E : ensembles_) {
@@ -471,8 +487,8 @@ void EnsembleSampler::step() {
       fit_fixed = fit_fixed || E.d.steps_done == meta_.warmup_steps;
     }
     if (sampling && (E.d.steps_done - meta_.warmup_steps) % meta_.thin == 0) {
-      E.d.theta.insert(E.d.theta.end(), E.d.state_theta.begin(), E.d.state_theta.end());
-      E.d.log_density.insert(E.d.log_density.end(), E.d.state_log_density.begin(), E.d.state_log_density.end());
+      E.d.theta.insert(E.d.theta.end(), E.d.state_theta.begin(), E.d.state_theta.begin() + G * dim_);
+      E.d.log_density.insert(E.d.log_density.end(), E.d.state_log_density.begin(), E.d.state_log_density.begin() + G);
       ++E.d.stored_steps;
     }
   }

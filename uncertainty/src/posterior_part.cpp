@@ -15,7 +15,7 @@ namespace {
 using nlohmann::json;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr const char* kPartKind = "crashfit posterior part";
-constexpr int kPartFormat = 3;  // 2: kde_fraction; 3: kde_bandwidth, warmup_kernels, runs[].kernels
+constexpr int kPartFormat = 4;  // 2: kde_fraction; 3: kde_bandwidth, warmup_kernels, runs[].kernels; 4: sampling_walkers
 
 // Bitwise equality of double arrays: a merge or a continuation must reproduce the very bits.
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
@@ -33,6 +33,7 @@ bool same_identity(const PosteriorPart& a, const PosteriorPart& b, std::string& 
   if (a.names != b.names) return differ("parameters");
   if (!same_bits(a.lo, b.lo) || !same_bits(a.hi, b.hi)) return differ("prior boxes");
   if (a.walkers != b.walkers) return differ("numbers of walkers");
+  if (a.sampling_walkers != b.sampling_walkers) return differ("numbers of sampling walkers");
   if (a.ensembles != b.ensembles) return differ("numbers of ensembles");
   if (a.warmup_steps != b.warmup_steps) return differ("warm-up lengths");
   if (a.thin != b.thin) return differ("thinnings");
@@ -154,7 +155,7 @@ bool complete(const PosteriorPart& p) {
 }
 
 ChainLayout chain_layout(const PosteriorPart& p) {
-  return ChainLayout{p.runs.size(), p.runs.empty() ? 0 : p.runs.front().stored_steps, p.walkers};
+  return ChainLayout{p.runs.size(), p.runs.empty() ? 0 : p.runs.front().stored_steps, p.sampling_walkers};
 }
 
 std::vector<double> parameter_draws(const PosteriorPart& p, std::size_t i) {
@@ -163,7 +164,7 @@ std::vector<double> parameter_draws(const PosteriorPart& p, std::size_t i) {
   std::vector<double> x;
   x.reserve(chain_layout(p).size());
   for (const EnsembleDraws& e : p.runs) {
-    for (std::size_t r = 0; r < e.stored_steps * p.walkers; ++r) x.push_back(e.theta[r * d + i]);
+    for (std::size_t r = 0; r < e.stored_steps * p.sampling_walkers; ++r) x.push_back(e.theta[r * d + i]);
   }
   return x;
 }
@@ -173,7 +174,7 @@ std::vector<double> derived_draws(const PosteriorPart& p, const std::function<do
   std::vector<double> x;
   x.reserve(chain_layout(p).size());
   for (const EnsembleDraws& e : p.runs) {
-    for (std::size_t r = 0; r < e.stored_steps * p.walkers; ++r) x.push_back(f(e.theta.data() + r * d));
+    for (std::size_t r = 0; r < e.stored_steps * p.sampling_walkers; ++r) x.push_back(f(e.theta.data() + r * d));
   }
   return x;
 }
@@ -185,8 +186,8 @@ bool independent_draws(const PosteriorPart& p, std::size_t count, std::size_t st
   for (std::size_t back = 0; back < steps && n < count; back += std::max<std::size_t>(stride_steps, 1)) {
     const std::size_t t = steps - 1 - back;
     for (const EnsembleDraws& e : p.runs) {
-      for (std::size_t w = 0; w < p.walkers && n < count; ++w, ++n) {
-        std::copy_n(e.theta.data() + (t * p.walkers + w) * d, d, out + n * d);
+      for (std::size_t w = 0; w < p.sampling_walkers && n < count; ++w, ++n) {
+        std::copy_n(e.theta.data() + (t * p.sampling_walkers + w) * d, d, out + n * d);
       }
     }
   }
@@ -308,6 +309,7 @@ std::string part_to_json(const PosteriorPart& p) {
                   {"seed", p.seed},
                   {"parameters", params},
                   {"walkers", p.walkers},
+                  {"sampling_walkers", p.sampling_walkers},
                   {"ensembles", p.ensembles},
                   {"warmup_steps", p.warmup_steps},
                   {"thin", p.thin},
@@ -350,6 +352,8 @@ PosteriorPart part_from_json(std::string_view text, const std::string& file) {
   p.walkers = rd.u64(j, "walkers", "");
   p.ensembles = rd.u64(j, "ensembles", "");
   if (p.walkers < 4 || p.walkers % 2 != 0) rd.fail("walkers", "expected an even number >= 4");
+  p.sampling_walkers = rd.u64(j, "sampling_walkers", "");
+  if (p.sampling_walkers < 1 || p.sampling_walkers > p.walkers) rd.fail("sampling_walkers", "expected 1 .. walkers");
   p.warmup_steps = rd.u64(j, "warmup_steps", "");
   p.thin = rd.u64(j, "thin", "");
   if (p.thin < 1) rd.fail("thin", "expected at least 1");
@@ -406,8 +410,8 @@ PosteriorPart part_from_json(std::string_view text, const std::string& file) {
     if (e.state_theta.size() != p.walkers * d || e.state_log_density.size() != p.walkers) {
       rd.fail(path + "state_theta", "expected walkers × parameters values");
     }
-    if (e.theta.size() != e.stored_steps * p.walkers * d || e.log_density.size() != e.stored_steps * p.walkers) {
-      rd.fail(path + "theta", "expected stored_steps × walkers × parameters values");
+    if (e.theta.size() != e.stored_steps * p.sampling_walkers * d || e.log_density.size() != e.stored_steps * p.sampling_walkers) {
+      rd.fail(path + "theta", "expected stored_steps × sampling_walkers × parameters values");
     }
     p.runs.push_back(std::move(e));
   }

@@ -37,8 +37,8 @@ namespace crashfit::inference {
 struct PosteriorDef {
   std::size_t walkers = 0;          // W per ensemble; 0: 20·d for d free parameters, at least 16
   std::uint64_t ensembles = 4;      // K independent ensembles (the chains R̂ compares)
-  std::uint64_t draws = 64000;      // stored draws in all: steps per ensemble = draws/(K·W)
-  std::uint64_t warmup_steps = 0;   // discarded steps per ensemble; 0: half the stored steps
+  std::uint64_t draws = 64000;      // stored draws in all: steps per ensemble = draws/(K·G), G the sampling walkers
+  std::uint64_t warmup_steps = 0;   // discarded steps per ensemble; 0: half of draws/(K·W)
   std::optional<double> target_ess; // end early when min(bulk, tail ESS) reaches it
   unsigned threads = 0;             // 0: oneTBB's default concurrency
   std::size_t predictive_draws = 200; // nearly independent draws simulated to rest for the predictive
@@ -47,6 +47,7 @@ struct PosteriorDef {
   double mode_jump_fraction = 0.0;    // share of DE-MCMC mode jumps (uncertainty::SamplerDef)
   double kde_fraction = 1.0;          // share of KDE independence moves (uncertainty::SamplerDef)
   std::uint64_t warmup_kernels = 1024; // the sampling phase's KDE kernels (uncertainty::SamplerDef)
+  std::size_t sampling_walkers = 8;    // G walkers per ensemble draw in the sampling phase (uncertainty::SamplerDef); 0: all W
 };
 // walkers = 0 (20·d, at least 16: in the warm-up the KDE move's proposal is a kernel density
 //   estimate of the other half, W/2 kernels in two clusters of more than d + 1 each, and its
@@ -56,11 +57,12 @@ struct PosteriorDef {
 //   2626-7138 with 40 walkers, 5736-9274 with 60 and 8410-12182 with 100 (4 seeds each),
 //   docs/validation.md; Goodman & Weare need only W > d);
 // ensembles = 4 (Vehtari et al. 2021 recommend at least 4 chains for R̂);
-// draws = 64000 stored draws (160 stored steps of 4 × 100 walkers for d = 5; about 64000 event
+// draws = 64000 stored draws (2000 stored steps of 4 × 8 sampling walkers; about 64000 event
 //   evaluations with the warm-up, 16 s on 2 cores for the bundled scenario, docs/validation.md);
-// warmup_steps = 0 (half the stored steps: on the IPTM posterior 80 steps from starts dispersed
-//   over the prior; its second half gives the sampling phase's KDE kernels; a run whose ensembles
-//   have not forgotten their starts shows it in R̂);
+// warmup_steps = 0 (half the steps the draws would take with all W walkers: on the IPTM posterior
+//   (d = 5, W = 100) 80 steps from starts dispersed over the prior; its second half gives the
+//   sampling phase's KDE kernels; a run whose ensembles have not forgotten their starts shows it
+//   in R̂);
 // target_ess = none (the run ends on its draws);
 // predictive_draws = 200 (the predictive's 5-95 % band to about ±2 % in probability);
 // prior_draws = 4000 (the prior's 2.5/97.5 % quantiles to about ±0.5 % in probability);
@@ -74,7 +76,14 @@ struct PosteriorDef {
 //   3649-7012 with 0.8 and 0.1 of mode jumps: a stretch move's proposal is local, and where the
 //   kernels already propose nearly independent points it only adds autocorrelation. The stretch
 //   move stays where a KDE cannot be fitted (too few walkers for a covariance), and on request;
-// warmup_kernels = 1024 (uncertainty::SamplerDef).
+// warmup_kernels = 1024 (uncertainty::SamplerDef);
+// sampling_walkers = 8, at most W, and all W unless every move is a KDE move on the warm-up's
+//   kernels (uncertainty::SamplerDef: under the fixed kernels each walker is an independent chain,
+//   so fewer walkers for more steps give the same draws from longer chains). Split-R̂ is about
+//   1 + (τ − 1)/(2n) for n steps per half-chain; the IPTM posterior's τ measured 5-8 steps with
+//   160 stored steps of 100 walkers (R̂ 1.02-1.05 from n = 80). 64000 draws from 4 × 8 walkers are
+//   2000 steps, n = 1000, so R̂ − 1 ≈ 0.002-0.0035 at those τ, a third of Vehtari et al.'s 0.01:
+//   the margin is for the noise of the between-chain variance, estimated from 2K = 8 half-chains.
 // The in-class values are these defaults, and posterior_defaults() returns PosteriorDef{}.
 PosteriorDef posterior_defaults();
 

@@ -75,6 +75,9 @@ struct SamplerDef {
   // of the warm-up's second half, fixed for the whole sampling phase (below); 0: from the other
   // half throughout, as emcee 3.
   std::uint64_t warmup_kernels = 1024;
+  // The walkers that move and are stored in the sampling phase: walkers 0 .. this − 1 of each
+  // ensemble (below); 0: all of them.
+  std::size_t sampling_walkers = 0;
   int init_attempts = 1000;
   double ball_truncation_sd = 3.0;
   std::uint64_t ess_check_every = 100;
@@ -126,6 +129,17 @@ struct SamplerDef {
 // acceptance of 0.38 and a bulk ESS of 1747 against 1024's 0.44 and 8880, and 4000 gave 0.43 and
 // 5282 in 50 % more time. The kernels are kept with the part
 // (PosteriorPart's runs[].kernels), so a continued or merged run has the very q of the single run;
+// sampling_walkers = 0 (all W). Under the warm-up's fixed kernels every move is an independence
+// proposal whose acceptance depends on the walker's own state alone, so the walkers of the sampling
+// phase are independent Markov chains, each keeping p invariant whatever the others do (Tierney
+// 1994). The W walkers the warm-up needs for its kernels are then not needed to draw: G < W walkers
+// for W/G times as many steps give the same draws and the same ESS from chains W/G times as long,
+// and split-R̂, which compares each chain's halves, is about 1 + (τ − 1)/(2n) at stationarity for
+// n steps per half and τ steps of autocorrelation, so its excess falls W/G times. Walker k's draws
+// are bit for bit those of walker k in the run of all W (its streams are keyed by k alone). The
+// other W − G walkers stay where the warm-up left them. G < W needs every move of the sampling
+// phase to be a KDE move on the warm-up's kernels (kde_fraction = 1, warmup_kernels > 0): a
+// stretch move or a mode jump would draw on partners that no longer move;
 // init_attempts = 1000 candidate starts per walker before the run reports InitFailed;
 // ball_truncation_sd = 3 (a ball start's normal is cut at ±3 sd, so a start stays near the point);
 // ess_check_every = 100 stored steps between checks of the target ESS.

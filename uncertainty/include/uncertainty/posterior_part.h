@@ -1,9 +1,9 @@
 #pragma once
 // The result of the ensemble sampler (ensemble_sampler.h) for some or all of a study's K
 // independent ensembles, as plain data: the stored draws of each ensemble, its move counts, the
-// kernels of its sampling phase's KDE move, and where its walkers are now, with everything that identifies the study (the model's hash, the
-// seed, the parameters and their prior box, the walkers, K, the warm-up and thinning, the move's
-// a, the start). An ensemble's draws depend only on the study and the ensemble's index (its
+// kernels of its sampling phase's KDE move, and where its walkers are now, with everything that
+// identifies the study (the model's hash, the seed, the parameters and their prior box, the
+// walkers and those of the sampling phase, K, the warm-up and thinning, the move's a, the start). An ensemble's draws depend only on the study and the ensemble's index (its
 // random numbers are keyed by (seed, ensemble, step, walker)), so shards that ran different
 // ensembles on different machines merge into exactly the part of one machine that ran them all,
 // and a part can be continued for more steps into exactly the longer run (docs/posterior-design.md).
@@ -36,8 +36,8 @@ struct EnsembleDraws {
   std::uint64_t index = 0;         // the ensemble's number k in 0..K−1: part of its random streams' key
   std::uint64_t steps_done = 0;    // steps taken (warm-up and sampling): the counter of the next step
   std::uint64_t stored_steps = 0;
-  std::vector<double> theta;        // stored_steps × walkers × dimension, step-major
-  std::vector<double> log_density;  // stored_steps × walkers
+  std::vector<double> theta;        // stored_steps × sampling_walkers × dimension, step-major
+  std::vector<double> log_density;  // stored_steps × sampling_walkers
   MoveCounts warmup;
   MoveCounts sampling;
   std::uint64_t init_outside = 0;  // start candidates outside the box, redrawn
@@ -73,6 +73,7 @@ struct PosteriorPart {
   std::vector<double> lo;          // the prior's box, per parameter (±inf allowed)
   std::vector<double> hi;
   std::size_t walkers = 0;         // W per ensemble
+  std::size_t sampling_walkers = 0; // G ≤ W: walkers 0 .. G − 1 move in the sampling phase and are stored
   std::uint64_t ensembles = 0;     // K in the whole study
   std::uint64_t warmup_steps = 0;  // steps per ensemble before the first stored one
   std::uint64_t thin = 1;          // one step in `thin` is stored
@@ -121,7 +122,8 @@ Probability posterior_probability(const PosteriorPart& p, const std::function<bo
 
 // Combines parts (shards) of one study into the part of a single run of all K ensembles. Throws
 // InputError naming the part (its name in part_names, or "part N") when the parts differ in
-// identity (version, scenario hash, seed, parameters, box, walkers, K, warm-up, thinning, a, the
+// identity (version, scenario hash, seed, parameters, box, walkers, sampling walkers, K, warm-up,
+// thinning, a, the
 // shares of moves, the KDE bandwidth and warm-up kernels, start) or in their stored steps, or when
 // the ensembles are not each present exactly once.
 PosteriorPart merge_parts(const std::vector<PosteriorPart>& parts, const std::vector<std::string>& part_names);
@@ -129,7 +131,7 @@ PosteriorPart merge_parts(const std::vector<PosteriorPart>& parts, const std::ve
 // Equal results: everything but threads, wall time and merged_parts, compared bit for bit.
 bool same_result(const PosteriorPart& a, const PosteriorPart& b);
 
-// The part as JSON text (format 3; doubles in the shortest form that reads back to the same bits;
+// The part as JSON text (format 4; doubles in the shortest form that reads back to the same bits;
 // an infinite bound as null) and back. The reader throws InputError naming `file` and the key
 // when the text is not a partial posterior result of this format or is inconsistent.
 std::string part_to_json(const PosteriorPart& p);
