@@ -1,6 +1,7 @@
 // `crashfit posterior` (app/src/posterior_command.cpp): the JSON keys of issue 15, shards that merge
 // into exactly the single run, the EDR's corrected Δv as evidence with the Monte Carlo's σ, priors
-// from the file, and bad input as exit 2 with the key named.
+// from the file, bad input as exit 2 with the key named, and issue 15's IPTM check (the VBox's
+// 27 mph inside every configuration's 95 % interval).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -107,6 +108,39 @@ TEST(PosteriorCommand, EdrDvTargetTakesItsSigmaFromTheMonteCarlo) {
   }
   EXPECT_EQ(edr_rows, 2);  // x and y
   std::filesystem::remove(path);
+}
+
+// Issue 15's check 3 (docs/validation.md, "IPTM 2018 test 3: the Buick's speed"): in every
+// configuration the 95 % interval of the Buick's speed holds the VBox's 27 mph. (a), the real case,
+// runs the default sampler and must also meet the issue's sampling goal, every parameter's bulk
+// ESS ≥ 400 and R̂ ≤ 1.01, without a warning: measured [24.6, 39.0] mph, R̂ 1.003-1.004, smallest
+// bulk ESS 10508, 16 s on 2 cores. (b), each EDR's corrected Δv and all four, and (c), the rate
+// gyro, run half the default draws for CI's time (8.5 s each; R̂ 1.017-1.037, so only the
+// intervals are checked; the validation script runs them at the default): measured (mph) EDR A
+// [24.18, 30.74], B [23.49, 29.74], C [23.12, 29.31], D [24.42, 35.50], all four [23.61, 28.03],
+// the gyro [25.05, 29.73].
+TEST(PosteriorCommand, IptmIntervalsHoldTheVBoxSpeed) {
+  constexpr double kMph = 0.44704;
+  for (const char* v : {"", "edr_A", "edr_B", "edr_C", "edr_D", "edr_all", "laboratory"}) {
+    std::vector<std::string> args = {"posterior", kIptm, "--json"};
+    if (*v != 0) args.insert(args.end(), {"--variant", v, "--draws", "32000"});
+    const CliRun r = run(args);
+    ASSERT_EQ(r.code, 0) << v << ": " << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    for (const auto& q : j["parameters"]) {
+      if (q["name"] == "buick.speed") {
+        EXPECT_LE(q["q025"].get<double>(), 27.0 * kMph) << v;
+        EXPECT_GE(q["q975"].get<double>(), 27.0 * kMph) << v;
+      }
+      if (*v == 0) {
+        EXPECT_GE(q["ess_bulk"].get<double>(), 400.0) << q["name"];
+        EXPECT_LE(q["rhat"].get<double>(), 1.01) << q["name"];
+      }
+    }
+    if (*v == 0) {
+      EXPECT_TRUE(j["warnings"].empty()) << j["warnings"].dump();
+    }
+  }
 }
 
 TEST(PosteriorCommand, BadInputIsExitTwoAndNamesTheKey) {

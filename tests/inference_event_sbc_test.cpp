@@ -78,9 +78,10 @@ void check_tbone_calibration(std::uint64_t replications, std::size_t bins) {
   def.sbc.draws = 99;
   def.sbc.bins = bins;
   def.posterior = posterior_defaults();
-  // The default sampler (4 ensembles × 60 walkers, KDE moves only, the sampling phase's kernels
-  // from the warm-up's second half), 150 warm-up steps, then sampling until every bulk and tail
-  // ESS reaches 200 (at most 500 stored steps): an ESS of 200 holds the 99 draws at spacing τ.
+  // The default sampler (4 ensembles × 60 walkers in the warm-up, KDE moves only, the sampling
+  // phase's kernels from the warm-up's second half, 8 walkers per ensemble drawing from them),
+  // 150 warm-up steps, then sampling until every bulk and tail ESS reaches 200 (at most 3750
+  // stored steps): an ESS of 200 holds the 99 draws at spacing τ.
   def.posterior.draws = 240 * 500;
   def.posterior.warmup_steps = 150;
   def.posterior.target_ess = 200.0;  // ends early once every bulk and tail ESS reaches 200
@@ -102,15 +103,16 @@ void check_tbone_calibration(std::uint64_t replications, std::size_t bins) {
   }
 }
 
-// The calibration at CI's small N: 20 replications (about 190 s on 2 cores), the ranks in 2 bins
+// The calibration at CI's small N: 20 replications (about 115 s on 2 cores), the ranks in 2 bins
 // (10 expected in each). It catches only a gross miscalibration: 16 or more ranks in one half
 // (p < 0.01), a 50 % interval that covers fewer than 5 or more than 15 of the 20 truths, or a 90 %
 // interval that covers 14 or fewer (the normal approximation's 99 % bands are [0.212, 0.788] and
 // [0.727, 1.073]); a posterior whose σ is half the truth's covers its 90 % interval about 60 % of
 // the time. These are the first 20 replications of the validation script's N = 200, whose ranks
-// are uniform (the test below; docs/validation.md). Measured with KDE moves only and the warm-up's
-// kernels: 13 and 7 ranks in the halves for the speed (p = 0.18), 14 and 6 for the friction
-// (0.074), 11 and 9 for the offset; 90 % coverage 1.0, 1.0, 0.95. Until 2026-12-25 CI ran the first
+// are uniform (the test below; docs/validation.md). Measured with the default sampler (8 sampling
+// walkers): 8 and 12 ranks in the halves for the speed (p = 0.37), 6 and 14 for the friction
+// (0.074), 10 and 10 for the offset; 90 % coverage 1.0, 0.90, 0.95 (with all 60 walkers drawing:
+// 13 and 7, 14 and 6, 11 and 9; 1.0, 1.0, 0.95). Until 2026-12-25 CI ran the first
 // 10, whose speed and friction put 1 and 9 ranks in the halves with every sampler before (p =
 // 0.011, at the limit: the two lie on one ridge, v²/μ, and these ten truths lie above their
 // posteriors' medians); with the warm-up's kernels the speed's were 0 and 10 (p = 0.0016), its
@@ -119,7 +121,7 @@ void check_tbone_calibration(std::uint64_t replications, std::size_t bins) {
 TEST(EventSbc, TheTboneCalibratesAtCisSmallN) { check_tbone_calibration(20, 2); }
 
 // N from CRASHFIT_SBC_REPLICATIONS (default 12), 20 bins from N = 100 (5 below). Disabled in CI for
-// its time: each replication runs until every bulk and tail ESS reaches 200 (about 10 s here).
+// its time: each replication runs until every bulk and tail ESS reaches 200 (about 6 s here).
 // tools/validate-posterior.sh runs it with --gtest_also_run_disabled_tests at N = 200
 // (docs/validation.md). With a fixed 300 stored steps instead, a third of the replications had too
 // few independent draws.

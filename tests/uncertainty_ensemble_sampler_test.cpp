@@ -793,24 +793,42 @@ TEST(EnsembleSampler, FixedKernelsKeepThePosterior) {
 // A run with the warm-up's kernels continues, and merges from shards through their JSON, into
 // exactly the single longer run: the kernels travel with the part. The kernels' count and the
 // bandwidth are part of the identity, and a part whose kernels are not whole points is refused.
-TEST(EnsembleSampler, FixedKernelsContinueAndMergeBitForBit) {
-  const Target t = two_shapes();
-  SamplerConfig cfg = config(9, 16, 4, 60, 120, 2);
+// 4 ensembles of 16 walkers, 60 warm-up steps, KDE moves only on at most 200 warm-up kernels.
+SamplerConfig fixed_kernels_config(std::uint64_t seed, std::uint64_t steps) {
+  SamplerConfig cfg = config(seed, 16, 4, 60, steps, 2);
   cfg.def.kde_fraction = 1.0;
   cfg.def.warmup_kernels = 200;
-  const PosteriorPart longer = run_sampler(t, cfg);
-  ASSERT_FALSE(longer.runs[0].kernels.empty());
-  cfg.steps = 50;
+  return cfg;
+}
+
+// `whole`, the run of cfg's 4 ensembles, is what a run of `first` stored steps continued (through
+// its JSON) and two shards of 2 ensembles merged (through theirs) give, bit for bit. Returns shard
+// [0, 2) for further checks.
+PosteriorPart expect_continues_and_merges(const Target& t, SamplerConfig cfg, const PosteriorPart& whole,
+                                          std::uint64_t first) {
+  const std::uint64_t steps = cfg.steps;
+  cfg.steps = first;
   const PosteriorPart shorter = run_sampler(t, cfg);
-  EXPECT_TRUE(same_result(continue_sampler(t, part_from_json(part_to_json(shorter), "s.json"), 70, 1), longer));
-  cfg.steps = 120;
+  EXPECT_TRUE(same_result(continue_sampler(t, part_from_json(part_to_json(shorter), "s.json"), steps - first, 1), whole));
+  cfg.steps = steps;
   cfg.ensemble_count = 2;
   const PosteriorPart a = run_sampler(t, cfg);
   cfg.first_ensemble = 2;
   const PosteriorPart b = run_sampler(t, cfg);
   EXPECT_TRUE(same_result(merge_parts({part_from_json(part_to_json(a), "a.json"), part_from_json(part_to_json(b), "b.json")},
                                       {"a.json", "b.json"}),
-                          longer));
+                          whole));
+  return a;
+}
+
+TEST(EnsembleSampler, FixedKernelsContinueAndMergeBitForBit) {
+  const Target t = two_shapes();
+  SamplerConfig cfg = fixed_kernels_config(9, 120);
+  const PosteriorPart longer = run_sampler(t, cfg);
+  ASSERT_FALSE(longer.runs[0].kernels.empty());
+  const PosteriorPart a = expect_continues_and_merges(t, cfg, longer, 50);
+  cfg.ensemble_count = 2;
+  cfg.first_ensemble = 2;
   cfg.def.kde_bandwidth = 1.0;
   EXPECT_THROW(merge_parts({a, run_sampler(t, cfg)}, {"a", "b"}), InputError);
   cfg.def.kde_bandwidth = 1.5;
@@ -836,9 +854,7 @@ TEST(EnsembleSampler, FixedKernelsContinueAndMergeBitForBit) {
 // and a step of G walkers allocates nothing.
 TEST(EnsembleSampler, FewerSamplingWalkersAreTheFullRunsFirstWalkers) {
   const Target t = two_shapes();
-  SamplerConfig cfg = config(13, 16, 4, 60, 80, 2);
-  cfg.def.kde_fraction = 1.0;
-  cfg.def.warmup_kernels = 200;
+  SamplerConfig cfg = fixed_kernels_config(13, 80);
   const PosteriorPart all = run_sampler(t, cfg);
   const std::size_t d = 2, W = 16;
   EXPECT_EQ(all.sampling_walkers, W);
@@ -864,19 +880,12 @@ TEST(EnsembleSampler, FewerSamplingWalkersAreTheFullRunsFirstWalkers) {
       // The walkers that do not draw stay where the warm-up left them.
       EXPECT_TRUE(std::equal(b.state_theta.begin() + G * d, b.state_theta.end(), b.kernels.end() - (W - G) * d));
     }
-    EXPECT_TRUE(same_result(part_from_json(part_to_json(some), "g.json"), some));
-    cfg.steps = 30;
-    const PosteriorPart shorter = run_sampler(t, cfg);
-    EXPECT_TRUE(same_result(continue_sampler(t, part_from_json(part_to_json(shorter), "s.json"), 50, 1), some));
-    cfg.steps = 80;
-    cfg.ensemble_count = 2;
-    const PosteriorPart a = run_sampler(t, cfg);
-    cfg.first_ensemble = 2;
-    EXPECT_TRUE(same_result(merge_parts({a, run_sampler(t, cfg)}, {"a", "b"}), some));
-    cfg.def.sampling_walkers = 6;
-    EXPECT_THROW(merge_parts({a, run_sampler(t, cfg)}, {"a", "b"}), InputError);
-    cfg.first_ensemble = 0;
-    cfg.ensemble_count = 0;
+    const PosteriorPart a = expect_continues_and_merges(t, cfg, some, 30);
+    SamplerConfig other = cfg;
+    other.def.sampling_walkers = 6;
+    other.ensemble_count = 2;
+    other.first_ensemble = 2;
+    EXPECT_THROW(merge_parts({a, run_sampler(t, other)}, {"a", "b"}), InputError);
   }
   const auto rejects = [&](SamplerConfig c, const char* key) {
     try {

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Whether the posterior's reported Monte Carlo standard errors are right on the IPTM posterior (a)
-# while R̂ > 1.01 (docs/validation.md, "Are the ESS and the MCSE right"): the default run with
+# (docs/validation.md, "Are the ESS and the MCSE right"): the default run with
 # seeds 101..100+N, and one run 16 times as long (seed 7) as the reference. Prints, per parameter,
 # the spread of the mean and the 2.5/97.5 % quantiles over the seeds divided by the RMS of their
 # reported MCSEs, and the RMS and mean of z = (run − reference)/√(MCSE² + MCSE_ref²); both should be
-# near 1 (with N = 24, inside [0.72, 1.28] 95 % of the time). About 25 min on 2 cores for N = 24.
+# near 1 (with N = 24, inside [0.72, 1.28] 95 % of the time). About 12 min on 2 cores for N = 24.
 # Usage: tools/check-posterior-mcse.sh [BIN] [OUT] (N from MCSE_SEEDS, default 24)
 set -euo pipefail
 bin=${1:-build/crashfit}

@@ -62,9 +62,10 @@ sanitizer_skip+='|Cli\.FitWritesTheJsonAndTheReport'
 # EventPosterior's other tests and in PosteriorCommand.*.
 sanitizer_skip+='|EventPosterior\.NormalPriorAndRecordedSpeedGiveTheConjugatePosterior|EventPosterior\.ATargetsSigmaReplacesItsTolerance'
 sanitizer_skip+='|EventPosterior\.AnEstimatedYawInertiaHasTheMeasuredSpreadAsItsPrior|EventPosterior\.TheProbabilityOfAStatementIsTheShareOfDraws'
-# The event's calibration at CI's small N (about 190 s in the normal build): EventSbc's synthetic-evidence
-# test and the posteriors above run the same code under the sanitizers.
-sanitizer_skip+='|EventSbc\.TheTboneCalibratesAtCisSmallN)$'
+# The event's calibration at CI's small N (about 115 s in the normal build) and the IPTM intervals of
+# issue 15's check 3 (seven posteriors, about 70 s): EventSbc's synthetic-evidence test, the
+# posteriors above and PosteriorCommand's other tests run the same code under the sanitizers.
+sanitizer_skip+='|EventSbc\.TheTboneCalibratesAtCisSmallN|PosteriorCommand\.IptmIntervalsHoldTheVBoxSpeed)$'
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E "$sanitizer_skip"
 

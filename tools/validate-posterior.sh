@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Issue 15's checks 2 and 3. First the simulation-based calibration of the event's posterior
 # (tests/inference_event_sbc_test.cpp, the T-bone with unknown speed, friction and impact point),
-# with SBC_N replications (default 200, about 10 s each on 2 cores; docs/validation.md). Then the IPTM check: the posterior of the Buick's speed under configurations (a) the real-case
+# with SBC_N replications (default 200, about 6 s each on 2 cores; docs/validation.md). Then the IPTM check: the posterior of the Buick's speed under configurations (a) the real-case
 # evidence, (b) (a) plus each EDR's corrected Δv, one at a time and all four, (c) (a) plus the rate
 # gyro, each with the default sampler settings (crashfit posterior, 64000 draws). Writes one JSON
 # per configuration into OUT (default build/validation-posterior) and prints the table that

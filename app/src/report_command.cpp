@@ -98,7 +98,7 @@ Command add_report_command(CLI::App& parent) {
   add_units_and_vehicles_options(*cmd, *o);
   cmd->add_option("--fit-variant", o->fit_variant, "Run the fit as [fit.variants.NAME] (crashfit fit --variant)");
   cmd->add_option("--posterior-draws", o->posterior_draws,
-                  "Stored draws of the posterior section (crashfit posterior --draws; default 40000; 0 leaves it out)")
+                  "Stored draws of the posterior section (as crashfit posterior --draws, default 64000; 0 leaves it out)")
       ->check(CLI::Range(0LL, 100000000LL));
   return {cmd, [o](std::ostream& out, std::ostream& err) { return run_report(*o, out, err); }};
 }
