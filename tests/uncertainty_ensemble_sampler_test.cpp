@@ -652,6 +652,20 @@ ModeMoments mode_moments(const PosteriorPart& p) {
   return {mx, std::sqrt(vx), (sxy / n - mx * my) / std::sqrt(vx * vy), syl / nl};
 }
 
+// A posterior of two_shapes: the right mode's share 0.7 within 4 MCSE, its mean, sd and correlation
+// (4, 0.8, 0.8) and the left mode's mean y (1). Returns the share's MCSE.
+double expect_two_shapes(const PosteriorPart& p) {
+  double mcse = 0.0;
+  const double share = share_right(p, &mcse);
+  EXPECT_NEAR(share, 0.7, 4.0 * mcse) << "mcse " << mcse;
+  const ModeMoments m = mode_moments(p);
+  EXPECT_NEAR(m.right_mean_x, 4.0, 0.03);
+  EXPECT_NEAR(m.right_sd_x, 0.8, 0.03);
+  EXPECT_NEAR(m.right_rho, 0.8, 0.02);
+  EXPECT_NEAR(m.left_mean_y, 1.0, 0.03);
+  return mcse;
+}
+
 // The KDE move's two clusters of kernels, each of its own covariance, carry walkers between modes
 // of different shapes, and give them their weights and their own moments.
 TEST(EnsembleSampler, KdeMovesGiveModesOfDifferentShapesTheirWeights) {
@@ -661,15 +675,9 @@ TEST(EnsembleSampler, KdeMovesGiveModesOfDifferentShapesTheirWeights) {
   // emcee 3's KDEMove as published: kernels on the other half throughout, Scott's bandwidth.
   cfg.def.warmup_kernels = 0;
   cfg.def.kde_bandwidth = 1.0;
-  double mcse = 0.0;
-  const PosteriorPart p = run_sampler(t, cfg);
-  const double share = share_right(p, &mcse);
-  EXPECT_NEAR(share, 0.7, 4.0 * mcse) << "mcse " << mcse;  // measured 0.6992, mcse 0.0035
-  const ModeMoments m = mode_moments(p);
-  EXPECT_NEAR(m.right_mean_x, 4.0, 0.03);   // measured 4.0002
-  EXPECT_NEAR(m.right_sd_x, 0.8, 0.03);     // measured 0.7992
-  EXPECT_NEAR(m.right_rho, 0.8, 0.02);      // measured 0.7984
-  EXPECT_NEAR(m.left_mean_y, 1.0, 0.03);    // measured 1.0070
+  // Measured: share 0.6992 (MCSE 0.0035); the right mode's mean, sd and correlation 4.0002, 0.7992,
+  // 0.7984; the left mode's mean y 1.0070.
+  const double mcse = expect_two_shapes(run_sampler(t, cfg));
   // The mode jumps of DE-MCMC, whose X_a − X_b does not match modes of different shapes, give
   // the share a larger MCSE over the same run.
   cfg.def.kde_fraction = 0.0;
@@ -775,15 +783,9 @@ TEST(EnsembleSampler, FixedKernelsKeepThePosterior) {
   const Target t = two_shapes();
   SamplerConfig cfg = config(7, 32, 4, 500, 1500, 2);
   cfg.def.kde_fraction = 1.0;
-  double mcse = 0.0;
-  const PosteriorPart q = run_sampler(t, cfg);
-  const double share = share_right(q, &mcse);
-  EXPECT_NEAR(share, 0.7, 4.0 * mcse) << "mcse " << mcse;  // measured 0.7000, mcse 0.0012
-  const ModeMoments m = mode_moments(q);
-  EXPECT_NEAR(m.right_mean_x, 4.0, 0.03);   // measured 4.0005
-  EXPECT_NEAR(m.right_sd_x, 0.8, 0.03);     // measured 0.7972
-  EXPECT_NEAR(m.right_rho, 0.8, 0.02);      // measured 0.7981
-  EXPECT_NEAR(m.left_mean_y, 1.0, 0.03);    // measured 0.9979
+  // Measured: share 0.7000 (MCSE 0.0012); the right mode's mean, sd and correlation 4.0005, 0.7972,
+  // 0.7981; the left mode's mean y 0.9979.
+  const double mcse = expect_two_shapes(run_sampler(t, cfg));
   cfg.def.warmup_kernels = 0;
   double mcse_other = 0.0;
   share_right(run_sampler(t, cfg), &mcse_other);

@@ -259,8 +259,9 @@ uncertainty::SamplerConfig sampler_config(const optimizer::FitProblem& p, const 
   cfg.def.mode_jump_fraction = def.mode_jump_fraction;
   cfg.def.kde_fraction = def.kde_fraction;
   cfg.def.warmup_kernels = def.warmup_kernels;
-  const bool independence = def.kde_fraction == 1.0 && def.warmup_kernels > 0;
-  const std::size_t G = independence && def.sampling_walkers > 0 ? std::min(def.sampling_walkers, cfg.walkers) : cfg.walkers;
+  const std::size_t G = uncertainty::walkers_draw_independently(cfg.def) && def.sampling_walkers > 0
+                            ? std::min(def.sampling_walkers, cfg.walkers)
+                            : cfg.walkers;
   cfg.def.sampling_walkers = G;
   const std::uint64_t per_step = cfg.ensembles * G;
   cfg.steps = per_step > 0 ? def.draws / per_step : 0;

@@ -67,6 +67,8 @@ std::uint64_t sampler_stream_key(std::uint64_t seed, std::uint64_t ensemble, std
 
 SamplerDef sampler_defaults() { return SamplerDef{}; }
 
+bool walkers_draw_independently(const SamplerDef& def) { return def.kde_fraction == 1.0 && def.warmup_kernels > 0; }
+
 struct EnsembleSampler::Ensemble {
   EnsembleDraws d;                  // the counters here are those of the part continued from
   std::vector<double> proposal;     // walkers × dim: each walker's proposal, its own scratch
@@ -169,8 +171,7 @@ void validate(const Target& t, const SamplerConfig& c, std::size_t dim, std::uin
     fail("posterior.sampling_walkers", "expected at most the " + std::to_string(c.walkers) + " walkers per ensemble, got " +
                                            std::to_string(c.def.sampling_walkers));
   }
-  if (c.def.sampling_walkers > 0 && c.def.sampling_walkers < c.walkers &&
-      !(c.def.kde_fraction == 1.0 && c.def.warmup_kernels > 0)) {
+  if (c.def.sampling_walkers > 0 && c.def.sampling_walkers < c.walkers && !walkers_draw_independently(c.def)) {
     fail("posterior.sampling_walkers", "fewer sampling walkers (" + std::to_string(c.def.sampling_walkers) + ") than walkers (" +
                                            std::to_string(c.walkers) + ") need every move to be a KDE move on the warm-up's "
                                            "kernels (kde_fraction 1, warmup_kernels > 0), got kde_fraction " +

@@ -146,6 +146,11 @@ struct SamplerDef {
 // The in-class values are these defaults, and sampler_defaults() returns SamplerDef{}.
 SamplerDef sampler_defaults();
 
+// Whether every move of the sampling phase is a KDE move on the warm-up's kernels (kde_fraction = 1,
+// warmup_kernels > 0): then each walker draws as a chain of its own, and fewer than all may draw
+// (sampling_walkers).
+bool walkers_draw_independently(const SamplerDef& def);
+
 struct Init {
   InitKind kind = InitKind::Prior;
   std::vector<double> centre;  // Ball: the point (inside the box)
